@@ -1,0 +1,35 @@
+#pragma once
+// Target detection on a processed spectrum: maximum, fixed threshold, CA-CFAR and OS-CFAR,
+// each target refined below one bin (subbinrefiner.h) and levelled in dBFS.
+
+#include "cfar.h"
+#include "ifprocessor.h"
+#include "subbinrefiner.h"
+#include "target.h"
+
+#include <vector>
+
+namespace radar {
+
+class Detector {
+public:
+    // Built for the processor's configuration (window, lengths and detector settings).
+    explicit Detector(const IfProcessor &processor);
+
+    // Targets strongest first. Searches the measurable band only unless detector.bandOnly is
+    // false. Returns a reference to an internal buffer, valid until the next call.
+    const std::vector<Target> &detect(const Spectrum &spectrum);
+
+private:
+    void findPeaks(const Spectrum &spectrum);
+    bool isLocalMax(const std::vector<float> &power, int i, int lo, int hi) const;
+
+    DetectorConfig m_config;
+    SubBinRefiner m_refiner;
+    Cfar m_cfar;
+    double m_binM = 0;
+    std::vector<int> m_peaks;
+    std::vector<Target> m_targets;
+};
+
+} // namespace radar

@@ -1,0 +1,57 @@
+#pragma once
+// CONTRACT HEADER (written by the lead so driver/ can build against it; the simulator's author
+// may add to it but not change what is here).
+//
+// The physical FMCW radar simulator: one acquisition = one fresh modulation cycle, as on the
+// real module. Deterministic: the same scene, seed and call sequence give the same samples.
+
+#include "derivedparams.h"
+#include "radarconfig.h"
+#include "scene.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace radar::sim {
+
+// Where the sensor is and where its devices point at the time of an acquisition.
+struct SensorState {
+    double x = 0, y = 0, z = 1.3;   // sensor position, metres (z = mounting height)
+    double headingDeg = 0;          // boresight azimuth in the world frame before pan/sweeper
+    double panDeg = 0;              // pan-tilt unit pan (adds to heading)
+    double tiltDeg = 0;             // pan-tilt unit tilt (elevation of the boresight)
+    double sweeperDeg = 0;          // sweeper platform angle (adds to heading)
+    double stageM = 0;              // linear stage offset along the boresight
+    std::optional<std::string> sampleMaterial; // SIMulation:SAMPle, placed at scene.sample.distanceM
+};
+
+class Simulator {
+public:
+    explicit Simulator(Scene scene);
+
+    const Scene &scene() const { return m_scene; }
+    void setScene(Scene scene);              // also resets the noise generator to the scene's seed
+    void setSeed(std::uint64_t seed);        // SIMulation:SEED
+
+    // One acquisition at simulation time tS (seconds; movers move with it) for the given
+    // configuration: fills `codes` with config.adc.samples signed 12-bit ADC codes, decimated
+    // by the divider the way the server does it.
+    void acquire(const RadarConfig &config, const DerivedParams &derived, double tS, const SensorState &state,
+                 std::vector<std::int16_t> &codes);
+
+    // The sensor state a drive along the scene's trajectory has at time tS (pose, mount angle
+    // and sweeper applied); the state passed in supplies what the trajectory does not set.
+    SensorState trajectoryState(double tS, const SensorState &base) const;
+    bool hasTrajectory() const;
+    double trajectoryDuration() const;
+
+private:
+    Scene m_scene;
+    std::uint64_t m_seed = 0;
+    std::uint64_t m_acquisitions = 0;
+    // the simulator's author adds what it needs here
+};
+
+} // namespace radar::sim

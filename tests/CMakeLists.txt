@@ -1,0 +1,23 @@
+# One GoogleTest executable per area, each registered with ctest test by test.
+include(GoogleTest)
+
+# radar_add_test_suite(NAME SOURCES... LIBS libs...)
+function(radar_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    RADAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RADAR_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    RADAR_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  radar_set_warnings(${name})
+  # Test binaries stay out of build/bin, which holds the programs users run.
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+foreach(area core sim recording mapping driver widgets app)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
