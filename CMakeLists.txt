@@ -53,7 +53,7 @@ foreach(part core/sim core/recording core/mapping driver widgets app bench tests
     if(part STREQUAL "tests" AND NOT RADAR_BUILD_TESTS)
       continue()
     endif()
-    if((part STREQUAL "widgets" OR part STREQUAL "app") AND NOT RADAR_BUILD_GUI)
+    if(part STREQUAL "widgets" AND NOT RADAR_BUILD_GUI)
       continue()
     endif()
     add_subdirectory(${part})

@@ -5,7 +5,7 @@ add_executable(radar-bench ifpipeline_bench.cpp)
 target_link_libraries(radar-bench PRIVATE radar_core PkgConfig::FFTW3F benchmark::benchmark benchmark::benchmark_main)
 radar_set_warnings(radar-bench)
 
-foreach(area sim recording mapping)
+foreach(area sim recording mapping driver)
   if(TARGET radar_${area} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}_bench.cpp)
     target_sources(radar-bench PRIVATE ${area}_bench.cpp)
     target_link_libraries(radar-bench PRIVATE radar_${area})

@@ -1,0 +1,11 @@
+# The programs. Each lives in its own folder with its own target:
+#   workbench/ radar-workbench (Qt GUI)     record/ radar-record     export/ radar-export
+#   map/       radar-map
+foreach(program record export map)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${program}/CMakeLists.txt)
+    add_subdirectory(${program})
+  endif()
+endforeach()
+if(RADAR_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/workbench/CMakeLists.txt)
+  add_subdirectory(workbench)
+endif()
