@@ -1,0 +1,23 @@
+# radar_mapping: the occupancy-grid mapping engine (thesis chapter 5) and its baseline, map
+# output (ROS map_server YAML + PGM, colour PNG) and the map-quality evaluation. No Qt.
+find_package(ZLIB REQUIRED)
+add_library(radar_mapping STATIC
+  groundtruth.cpp
+  idealprofile.cpp
+  logoddsmapper.cpp
+  mapgrid.cpp
+  mapper.cpp
+  mappingparams.cpp
+  mapquality.cpp
+  mapwriter.cpp
+  measurement.cpp
+  pngwriter.cpp
+  profileinterpreter.cpp
+  radarmapper.cpp
+)
+add_library(radar::mapping ALIAS radar_mapping)
+target_include_directories(radar_mapping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(radar_mapping
+  PUBLIC radar_core nlohmann_json::nlohmann_json
+  PRIVATE ZLIB::ZLIB)
+radar_set_warnings(radar_mapping)

@@ -1,0 +1,108 @@
+#pragma once
+// Cell iteration (thesis 5.5.1). The thesis iterates, for each interpolated range r, the cells
+// on the straight line that approximates the beam's arc at r with the least squared distance:
+// the line perpendicular to the boresight at distance r sin(h)/h (h = half beam width),
+// spanning the arc's lateral extent +-r sin(h). Swept over all r, these lines fill a triangle
+// with its apex at the sensor; rasterising that triangle row by row visits every covered cell
+// exactly once, and the range of a cell is that of the line through its centre,
+// r = x' h / sin(h) (x' its distance along the boresight). The exact arc instead uses the true
+// distance inside the circular sector |angle| <= h.
+
+#include "mapgrid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace radar::mapping {
+
+struct BeamShape {
+    double sx = 0, sy = 0;       // sensor position
+    double headingRad = 0;       // boresight azimuth
+    double halfWidthRad = 0;     // h
+    double rEnd = 0;             // farthest range to visit
+    bool exactArc = false;
+
+    double lineFactor() const { return std::sin(halfWidthRad) / halfWidthRad; } // sin(h)/h
+    // Extent of the covering triangle along the boresight and the tangent of its half angle.
+    double reach() const { return exactArc ? rEnd : rEnd * lineFactor(); }
+    double edgeTan() const { return exactArc ? std::tan(halfWidthRad) : halfWidthRad; }
+    std::array<std::array<double, 2>, 3> corners() const
+    {
+        const double ux = std::cos(headingRad), uy = std::sin(headingRad);
+        const double L = reach(), t = edgeTan();
+        return {{{sx, sy},
+                 {sx + L * ux - L * t * uy, sy + L * uy + L * t * ux},
+                 {sx + L * ux + L * t * uy, sy + L * uy - L * t * ux}}};
+    }
+};
+
+// World cells whose centres may lie in the beam (for growing the grid first).
+inline CellBox beamBox(const BeamShape &b, double res)
+{
+    const auto c = b.corners();
+    double x0 = c[0][0], x1 = x0, y0 = c[0][1], y1 = y0;
+    for (const auto &p : c) {
+        x0 = std::min(x0, p[0]);
+        x1 = std::max(x1, p[0]);
+        y0 = std::min(y0, p[1]);
+        y1 = std::max(y1, p[1]);
+    }
+    return {int(std::floor(x0 / res)), int(std::floor(y0 / res)), int(std::floor(x1 / res)), int(std::floor(y1 / res))};
+}
+
+// Calls op(index, range, dirX, dirY) once for every cell whose centre lies in the beam, with
+// the cell's range and the unit vector from the sensor to its centre. The grid must contain
+// beamBox(b, grid.resolution()).
+template <typename Op>
+void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op)
+{
+    const double res = grid.resolution();
+    const auto c = b.corners();
+    const double ux = std::cos(b.headingRad), uy = std::sin(b.headingRad);
+    const double invK = 1.0 / b.lineFactor();
+    const double rEnd2 = b.rEnd * b.rEnd;
+    const CellBox box = beamBox(b, res);
+    for (int cy = box.y0; cy <= box.y1; ++cy) {
+        const double yc = (cy + 0.5) * res;
+        double xmin = 1e300, xmax = -1e300;
+        for (int e = 0; e < 3; ++e) {
+            const auto &p = c[e], &q = c[(e + 1) % 3];
+            if ((p[1] - yc) * (q[1] - yc) > 0)
+                continue;
+            if (p[1] == q[1]) {
+                xmin = std::min({xmin, p[0], q[0]});
+                xmax = std::max({xmax, p[0], q[0]});
+                continue;
+            }
+            const double x = p[0] + (yc - p[1]) * (q[0] - p[0]) / (q[1] - p[1]);
+            xmin = std::min(xmin, x);
+            xmax = std::max(xmax, x);
+        }
+        if (xmin > xmax)
+            continue;
+        const int i0 = std::max(box.x0, int(std::ceil(xmin / res - 0.5)));
+        const int i1 = std::min(box.x1, int(std::floor(xmax / res - 0.5)));
+        const double dy = yc - b.sy;
+        std::size_t index = grid.index(i0, cy);
+        for (int cx = i0; cx <= i1; ++cx, ++index) {
+            const double dx = (cx + 0.5) * res - b.sx;
+            const double along = dx * ux + dy * uy;
+            if (along <= 0)
+                continue;
+            const double d2 = dx * dx + dy * dy;
+            const double dist = std::sqrt(d2);
+            double r;
+            if (b.exactArc) {
+                if (d2 > rEnd2)
+                    continue;
+                r = dist;
+            } else {
+                r = along * invK;
+            }
+            op(index, r, dx / dist, dy / dist);
+        }
+    }
+}
+
+} // namespace radar::mapping

@@ -1,0 +1,101 @@
+#include "mapper.h"
+
+#include "logoddsmapper.h"
+#include "radarmapper.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace radar::mapping {
+
+std::optional<Algorithm> parseAlgorithm(std::string_view name)
+{
+    if (name == "radar")
+        return Algorithm::Radar;
+    if (name == "logodds")
+        return Algorithm::LogOdds;
+    return std::nullopt;
+}
+
+std::string_view toString(Algorithm a) { return a == Algorithm::Radar ? "radar" : "logodds"; }
+
+Mapper::Mapper(const MappingParams &params, unsigned gridLayers, float initialOccupancy)
+    : m_params(params), m_grid(params.resolutionM, params.tileCells, gridLayers, initialOccupancy), m_interpreter(params)
+{
+}
+
+std::size_t Mapper::cellCount() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_grid.cellCount();
+}
+
+bool Mapper::integrate(const Measurement &m, std::string &error)
+{
+    const SensorPose &p = m.pose;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.headingDeg)
+        || std::abs(p.x) > 1e6 || std::abs(p.y) > 1e6) {
+        error = "measurement pose must be finite x, y and heading within 1000 km of the origin";
+        return false;
+    }
+    if (!(m.binM > 0) || !std::isfinite(m.binM)) {
+        error = "measurement bin size must be a positive number of metres";
+        return false;
+    }
+    for (std::size_t i = 0; i < m.db.size(); ++i)
+        if (!std::isfinite(m.db[i])) {
+            error = "measurement value at bin " + std::to_string(i) + " is not a finite dB value";
+            return false;
+        }
+    std::lock_guard lock(m_mutex);
+    m_interpreter.interpret(m.db, m.binM);
+    BeamShape beam;
+    beam.sx = p.x;
+    beam.sy = p.y;
+    beam.headingRad = std::remainder(p.headingDeg, 360.0) * std::numbers::pi / 180.0;
+    beam.halfWidthRad = m_params.beamWidthDeg * std::numbers::pi / 360.0;
+    beam.rEnd = m_interpreter.rEnd();
+    beam.exactArc = m_params.exactArc;
+    CellBox box = beamBox(beam, m_params.resolutionM);
+    // The sensor's own cell too, so the map always covers the trajectory.
+    const int sx = m_grid.worldCell(p.x), sy = m_grid.worldCell(p.y);
+    box = {std::min(box.x0, sx), std::min(box.y0, sy), std::max(box.x1, sx), std::max(box.y1, sy)};
+    m_grid.ensure(box);
+    if (m_interpreter.entries() > 0)
+        update(m_interpreter, beam);
+    m_trajectory.push_back(p);
+    ++m_count;
+    ++m_version;
+    return true;
+}
+
+MapSnapshot Mapper::snapshot(unsigned layers) const
+{
+    std::lock_guard lock(m_mutex);
+    MapSnapshot s;
+    s.algorithm = std::string(toString(algorithm()));
+    s.resolution = m_grid.resolution();
+    s.originX = m_grid.originX();
+    s.originY = m_grid.originY();
+    s.width = m_grid.width();
+    s.height = m_grid.height();
+    s.directionBins = algorithm() == Algorithm::Radar ? m_params.directionBins() : 1;
+    s.measurements = m_count.load();
+    s.version = m_version.load();
+    if (layers & Trajectory)
+        s.trajectory = m_trajectory;
+    fillLayers(s, layers);
+    return s;
+}
+
+std::unique_ptr<Mapper> makeMapper(Algorithm algorithm, const MappingParams &params)
+{
+    if (std::string e = validate(params); !e.empty())
+        throw std::invalid_argument(e);
+    if (algorithm == Algorithm::Radar)
+        return std::make_unique<RadarMapper>(params);
+    return std::make_unique<LogOddsMapper>(params);
+}
+
+} // namespace radar::mapping

@@ -1,0 +1,64 @@
+#pragma once
+// The mapping engine's one interface: the thesis' algorithm (RadarMapper) and the plain
+// log-odds Bayes filter baseline (LogOddsMapper) behind it. Thread-safe for one writer and any
+// number of readers: integrate() and snapshot() serialise on one mutex, so a reader always
+// gets a map after a whole number of measurements.
+
+#include "beamiterator.h"
+#include "mapgrid.h"
+#include "mappingparams.h"
+#include "mapsnapshot.h"
+#include "measurement.h"
+#include "profileinterpreter.h"
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace radar::mapping {
+
+enum class Algorithm { Radar, LogOdds };
+std::optional<Algorithm> parseAlgorithm(std::string_view name); // "radar", "logodds"
+std::string_view toString(Algorithm a);
+
+class Mapper {
+public:
+    enum SnapshotLayers : unsigned { Occupancy = 1, Directions = 2, Normals = 4, Bounds = 8, Trajectory = 16, All = 31 };
+
+    virtual ~Mapper() = default;
+    virtual Algorithm algorithm() const = 0;
+
+    // Interprets and integrates one measurement. A bad measurement (non-finite pose or values,
+    // no bin size) changes nothing: returns false and `error` says what was wrong.
+    bool integrate(const Measurement &m, std::string &error);
+
+    MapSnapshot snapshot(unsigned layers = All) const;
+    std::uint64_t measurementCount() const { return m_count.load(); }
+    std::uint64_t version() const { return m_version.load(); } // cheap change check for a live view
+    const MappingParams &params() const { return m_params; }
+    std::size_t bytesPerCell() const { return m_grid.bytesPerCell(); }
+    std::size_t cellCount() const;
+
+protected:
+    Mapper(const MappingParams &params, unsigned gridLayers, float initialOccupancy);
+    virtual void update(const ProfileInterpreter &profile, const BeamShape &beam) = 0;
+    virtual void fillLayers(MapSnapshot &s, unsigned layers) const = 0;
+
+    MappingParams m_params;
+    MapGrid m_grid;
+
+private:
+    mutable std::mutex m_mutex;
+    ProfileInterpreter m_interpreter;
+    std::vector<SensorPose> m_trajectory;
+    std::atomic<std::uint64_t> m_count{0};
+    std::atomic<std::uint64_t> m_version{0};
+};
+
+// Throws std::invalid_argument with validate()'s sentence for unusable parameters.
+std::unique_ptr<Mapper> makeMapper(Algorithm algorithm, const MappingParams &params);
+
+} // namespace radar::mapping

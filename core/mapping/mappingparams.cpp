@@ -1,0 +1,189 @@
+#include "mappingparams.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <variant>
+#include <vector>
+
+namespace radar::mapping {
+
+namespace {
+
+using Member = std::variant<double MappingParams::*, int MappingParams::*, bool MappingParams::*>;
+
+struct Field {
+    const char *name;
+    Member member;
+};
+
+const std::vector<Field> &fields()
+{
+    static const std::vector<Field> table = {
+        {"resolutionM", &MappingParams::resolutionM},
+        {"tileCells", &MappingParams::tileCells},
+        {"beamWidthDeg", &MappingParams::beamWidthDeg},
+        {"rangeMinM", &MappingParams::rangeMinM},
+        {"rangeMaxM", &MappingParams::rangeMaxM},
+        {"exactArc", &MappingParams::exactArc},
+        {"sharpenWidth", &MappingParams::sharpenWidth},
+        {"thresholdDb", &MappingParams::thresholdDb},
+        {"occupiedHitOffset", &MappingParams::occupiedHitOffset},
+        {"occupiedMissOffset", &MappingParams::occupiedMissOffset},
+        {"freeHitOffset", &MappingParams::freeHitOffset},
+        {"freeMissOffset", &MappingParams::freeMissOffset},
+        {"interpolationStepM", &MappingParams::interpolationStepM},
+        {"useNormals", &MappingParams::useNormals},
+        {"cosExponent", &MappingParams::cosExponent},
+        {"useRangeWeight", &MappingParams::useRangeWeight},
+        {"rangeFalloff", &MappingParams::rangeFalloff},
+        {"useConfidenceLimit", &MappingParams::useConfidenceLimit},
+        {"directionBinDeg", &MappingParams::directionBinDeg},
+        {"pMinAllDirections", &MappingParams::pMinAllDirections},
+        {"clampMin", &MappingParams::clampMin},
+        {"clampMax", &MappingParams::clampMax},
+    };
+    return table;
+}
+
+std::string knownKeys()
+{
+    std::string s;
+    for (const Field &f : fields())
+        s += (s.empty() ? "" : ", ") + std::string(f.name);
+    return s;
+}
+
+// Sets one field from a JSON value; returns an error sentence or "".
+std::string assign(const Field &f, const nlohmann::json &v, MappingParams &p)
+{
+    const std::string key = f.name;
+    if (auto d = std::get_if<double MappingParams::*>(&f.member)) {
+        if (!v.is_number())
+            return key + ": expected a number, got " + v.dump();
+        p.*(*d) = v.get<double>();
+    } else if (auto i = std::get_if<int MappingParams::*>(&f.member)) {
+        if (!v.is_number_integer())
+            return key + ": expected an integer, got " + v.dump();
+        const auto value = v.get<long long>();
+        if (value < -1000000 || value > 1000000)
+            return key + ": " + v.dump() + " is out of range";
+        p.*(*i) = static_cast<int>(value);
+    } else if (auto b = std::get_if<bool MappingParams::*>(&f.member)) {
+        if (!v.is_boolean())
+            return key + ": expected true or false, got " + v.dump();
+        p.*(*b) = v.get<bool>();
+    }
+    return {};
+}
+
+std::string range(const char *key, double v, double lo, double hi, const char *allowed)
+{
+    if (!std::isfinite(v) || v < lo || v > hi) {
+        std::ostringstream s;
+        s << key << ": " << v << " is not allowed; allowed: " << allowed;
+        return s.str();
+    }
+    return {};
+}
+
+} // namespace
+
+int MappingParams::directionBins() const
+{
+    return static_cast<int>(std::ceil(360.0 / directionBinDeg - 1e-9));
+}
+
+std::string validate(const MappingParams &p)
+{
+    const std::string checks[] = {
+        range("resolutionM", p.resolutionM, 0.005, 5.0, "0.005 to 5 m"),
+        range("tileCells", p.tileCells, 8, 1024, "8 to 1024 cells"),
+        range("beamWidthDeg", p.beamWidthDeg, 1.0, 120.0, "1 to 120 degrees"),
+        range("rangeMinM", p.rangeMinM, 0.0, 1000.0, "0 to 1000 m"),
+        range("rangeMaxM", p.rangeMaxM, 0.1, 1000.0, "0.1 to 1000 m"),
+        p.rangeMaxM <= p.rangeMinM ? std::string("rangeMaxM: must be greater than rangeMinM") : std::string(),
+        range("sharpenWidth", p.sharpenWidth, 1, 255, "1 to 255 bins"),
+        range("thresholdDb", p.thresholdDb, -200.0, 200.0, "-200 to 200 dB"),
+        range("occupiedHitOffset", p.occupiedHitOffset, 0.0, 0.5, "0 to 0.5"),
+        range("occupiedMissOffset", p.occupiedMissOffset, 0.0, 0.5, "0 to 0.5"),
+        range("freeHitOffset", p.freeHitOffset, 0.0, 0.5, "0 to 0.5"),
+        range("freeMissOffset", p.freeMissOffset, 0.0, 0.5, "0 to 0.5"),
+        range("interpolationStepM", p.interpolationStepM, 0.0, 10.0, "0 (half a cell) to 10 m"),
+        range("cosExponent", p.cosExponent, 0.0, 100.0, "0 to 100"),
+        range("rangeFalloff", p.rangeFalloff, 1.0, 1000.0, "1 (no falloff) to 1000"),
+        range("directionBinDeg", p.directionBinDeg, 22.5, 360.0, "22.5 to 360 degrees (at most 16 bins)"),
+        range("pMinAllDirections", p.pMinAllDirections, 0.0001, 0.5, "0.0001 to 0.5"),
+        range("clampMin", p.clampMin, 0.0001, 0.4999, "0.0001 to 0.4999"),
+        range("clampMax", p.clampMax, 0.5001, 0.9999, "0.5001 to 0.9999"),
+    };
+    for (const std::string &c : checks)
+        if (!c.empty())
+            return c;
+    const double cells = p.rangeMaxM / p.resolutionM;
+    if (cells > 20000)
+        return "rangeMaxM / resolutionM: " + std::to_string(cells) + " cells per beam is too many; allowed: at most 20000";
+    return {};
+}
+
+bool paramsFromJson(const nlohmann::json &json, MappingParams &out, std::string &error)
+{
+    if (!json.is_object()) {
+        error = "mapping parameters: expected a JSON object of named values";
+        return false;
+    }
+    MappingParams p = out;
+    for (const auto &[key, value] : json.items()) {
+        const Field *field = nullptr;
+        for (const Field &f : fields())
+            if (key == f.name)
+                field = &f;
+        if (!field) {
+            error = key + ": unknown mapping parameter; known: " + knownKeys();
+            return false;
+        }
+        if (std::string e = assign(*field, value, p); !e.empty()) {
+            error = e;
+            return false;
+        }
+    }
+    if (std::string e = validate(p); !e.empty()) {
+        error = e;
+        return false;
+    }
+    out = p;
+    return true;
+}
+
+bool loadParamsFile(const std::string &path, MappingParams &out, std::string &error)
+{
+    std::ifstream in(path);
+    if (!in) {
+        error = path + ": cannot open the mapping parameter file";
+        return false;
+    }
+    nlohmann::json json;
+    try {
+        json = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error &e) {
+        error = path + ": not valid JSON (" + e.what() + ")";
+        return false;
+    }
+    if (!paramsFromJson(json, out, error)) {
+        error = path + ": " + error;
+        return false;
+    }
+    return true;
+}
+
+nlohmann::json paramsToJson(const MappingParams &p)
+{
+    nlohmann::json j = nlohmann::json::object();
+    for (const Field &f : fields())
+        std::visit([&](auto m) { j[f.name] = p.*m; }, f.member);
+    return j;
+}
+
+} // namespace radar::mapping

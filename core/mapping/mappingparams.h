@@ -1,0 +1,61 @@
+#pragma once
+// Every parameter of the mapping engine in one place, with the thesis' values as defaults
+// (chapter 5; values the thesis leaves open are marked "chosen" and explained in
+// docs/mapping.md). Loadable from JSON: unknown keys and bad values are errors naming the key.
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+
+namespace radar::mapping {
+
+struct MappingParams {
+    // Map representation (5.3).
+    double resolutionM = 0.05;      // cell edge length
+    int tileCells = 64;             // the grid grows in whole tiles of tileCells x tileCells
+
+    // Sensor model (4.4.1, 5.5.1).
+    double beamWidthDeg = 26.0;     // horizontal half-power beam width
+    double rangeMinM = 0.8;         // nearer bins are below the 1 kHz IF band edge (chosen)
+    double rangeMaxM = 25.0;        // r_max of eq. 5.5: the 32 kHz band edge of Table 4.1
+    bool exactArc = false;          // false: the thesis' straight-line approximation of the arc
+
+    // Measurement interpretation (5.4).
+    int sharpenWidth = 9;           // window of eq. 5.1 in bins (chosen: N/2 = 4 bins = band-pass edge)
+    double thresholdDb = 8.0;       // T on the sharpened profile, dB above the local mean (chosen)
+    double occupiedHitOffset = 0.3; // p(M|O) = 1/2 + 0.3 (N-n)/N above T     (eq. 5.2)
+    double occupiedMissOffset = 0.1;// p(M|O) = 1/2 - 0.1 (N-n)/N below T     (eq. 5.2)
+    double freeHitOffset = 0.15;    // p(M|F) = 1/2 - 0.15 (N-n)/N above T    (eq. 5.3)
+    double freeMissOffset = 0.05;   // p(M|F) = 1/2 + 0.05 (N-n)/N below T    (eq. 5.3)
+    double interpolationStepM = 0;  // range step of the interpolated profile; 0 = resolution / 2
+
+    // Update weighting (5.5.2).
+    bool useNormals = true;         // |cos phi|^k term
+    double cosExponent = 10.0;      // k: weight ~1/3 at 26 deg
+    bool useRangeWeight = true;     // linear falloff term
+    double rangeFalloff = 3.0;      // r_falloff: weight 1 at range 0, 1/r_falloff at r_max (chosen)
+
+    // Confidence limiting (5.1.2).
+    bool useConfidenceLimit = true;
+    double directionBinDeg = 26.0;  // wall visibility angle (6.2.2); at most 16 bins
+    double pMinAllDirections = 0.02;// p_min once every direction bin has been scanned (chosen)
+
+    // Baseline (plain Bayes filter in log-odds, clamped as OctoMap does).
+    double clampMin = 0.12;
+    double clampMax = 0.97;
+
+    int directionBins() const;      // ceil(360 / directionBinDeg)
+    double stepM() const { return interpolationStepM > 0 ? interpolationStepM : resolutionM / 2; }
+};
+
+// Empty string when the parameters are usable, else one sentence naming the field and the
+// allowed values.
+std::string validate(const MappingParams &p);
+
+// Reads the keys present in `json` (an object; names as the fields above) over `out`'s values.
+// On any error returns false, `error` names the key and what is allowed, `out` is untouched.
+bool paramsFromJson(const nlohmann::json &json, MappingParams &out, std::string &error);
+bool loadParamsFile(const std::string &path, MappingParams &out, std::string &error);
+nlohmann::json paramsToJson(const MappingParams &p);
+
+} // namespace radar::mapping

@@ -1,0 +1,36 @@
+#pragma once
+// Map quality against a scene's true geometry: precision = share of occupied cells within a
+// tolerance of a true surface; recall = share of the true surface points the drive could see
+// (in range, inside the beam, in line of sight through transmissive surfaces only, and - by
+// default - within the surface's specular visibility angle, so a sensor that cannot see a wall
+// at grazing angles is not blamed for it) that have an occupied cell within the tolerance.
+
+#include "groundtruth.h"
+#include "mapsnapshot.h"
+
+#include <vector>
+
+namespace radar::mapping {
+
+struct QualityOptions {
+    double toleranceM = 0.3;      // about one range bin plus a cell
+    double occupiedThresh = 0.65; // as the PGM's occupied_thresh
+    double rangeMinM = 0.8, rangeMaxM = 25.0;
+    double beamWidthDeg = 26.0;
+    bool requireSpecular = true;  // a point counts as seeable only within visibility/2 of its normal
+    double opaqueDb = -5.0;       // surfaces with lower transmittance block the line of sight
+    double sampleStepM = 0.05;    // spacing of the surface points
+    int maxPoses = 600;           // the drive is subsampled evenly to at most this many poses
+};
+
+struct MapQuality {
+    double precision = 0, recall = 0;
+    int occupiedCells = 0, occupiedNearTruth = 0;
+    int seeableSamples = 0, recalledSamples = 0;
+    std::vector<double> surfaceRecall; // per surface; -1 where the drive could see none of it
+};
+
+MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const std::vector<SensorPose> &drive,
+                       const QualityOptions &options = {});
+
+} // namespace radar::mapping
