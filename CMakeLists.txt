@@ -44,7 +44,13 @@ if(RADAR_BUILD_TESTS)
 endif()
 
 add_subdirectory(core)
+# RADAR_SKIP_PARTS leaves parts out of a build (e.g. "core/sim;driver"), for working on one
+# part while another is mid-change.
+set(RADAR_SKIP_PARTS "" CACHE STRING "Parts of the tree to leave out of this build")
 foreach(part core/sim core/recording core/mapping driver widgets app bench tests)
+  if(part IN_LIST RADAR_SKIP_PARTS)
+    continue()
+  endif()
   # Parts are added as they come into existence, so the tree builds at every step.
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     if(part STREQUAL "bench" AND NOT RADAR_BUILD_BENCH)

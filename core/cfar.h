@@ -5,7 +5,9 @@
 //   CA: Pfa = (1 + alpha/N)^-N                      -> alpha = N (Pfa^(-1/N) - 1)
 //   OS: Pfa = prod_{i=0}^{k-1} (N - i) / (N - i + alpha)  (solved for alpha numerically)
 // N = training cells on both sides together; cells beyond the spectrum's ends are left out
-// and alpha recomputed for the smaller N.
+// and alpha recomputed for the smaller N. Guard and training cells are counted in resolution
+// cells (1/T of the analysed segment): with zero padding each spans `cellScale` FFT bins, and
+// alpha is that of the independent cells, since padded bins are interpolations of them.
 
 #include "radarconfig.h"
 
@@ -16,24 +18,34 @@ namespace radar {
 class Cfar {
 public:
     Cfar() = default;
-    explicit Cfar(const DetectorConfig &config);
+    Cfar(const DetectorConfig &config, int cellScale);
 
-    // threshold[i] for every i in [lo, hi], from power over [0, power.size()).
+    // threshold[i] for every i in [lo, hi] (0 elsewhere), from power over [0, power.size()).
+    // The per-cell geometry is computed once for a given (size, lo, hi) and reused.
     void thresholds(const std::vector<float> &power, int lo, int hi, std::vector<float> &threshold);
+    // The noise estimate behind threshold[i] of the last call: threshold / alpha.
+    double noiseAt(const std::vector<float> &threshold, int i) const;
 
     static double caAlpha(int trainingCells, double pfa);
     static double osAlpha(int trainingCells, int rank, double pfa);
     int osRank(int trainingCells) const;
 
 private:
-    void caThresholds(const std::vector<float> &power, int lo, int hi, std::vector<float> &threshold);
-    void osThresholds(const std::vector<float> &power, int lo, int hi, std::vector<float> &threshold);
-    double alphaFor(int n);
+    void prepare(int size, int lo, int hi);
+    void caThresholds(const std::vector<float> &power, std::vector<float> &threshold);
+    void osThresholds(const std::vector<float> &power, std::vector<float> &threshold);
+    void boxSums(const float *p, int size, int length, std::vector<float> &out);
+    double alphaFor(int independentCells) const;
 
     DetectorConfig m_config;
-    std::vector<double> m_alphaByN; // cache: index = training cell count
-    std::vector<double> m_prefix;
+    int m_cellScale = 1;
+    int m_guard = 0, m_training = 0;   // in bins
+    int m_size = -1, m_lo = 0, m_hi = -1;
+    std::vector<float> m_alpha;        // per cell in [lo, hi]
+    std::vector<float> m_caFactor;     // alpha / reference cell count, per cell
     std::vector<float> m_scratch;
+    std::vector<float> m_box;
+    std::vector<float> m_level;
 };
 
 } // namespace radar

@@ -21,14 +21,16 @@ public:
     const std::vector<Target> &detect(const Spectrum &spectrum);
 
 private:
-    void findPeaks(const Spectrum &spectrum);
-    bool isLocalMax(const std::vector<float> &power, int i, int lo, int hi) const;
+    void findPeaks(const Spectrum &spectrum, int lo, int hi);
+    bool isLocalMax(const std::vector<float> &power, int i) const;
+    Target refine(const Spectrum &spectrum, int k) const;
 
     DetectorConfig m_config;
     SubBinRefiner m_refiner;
     Cfar m_cfar;
     double m_binM = 0;
     std::vector<int> m_peaks;
+    std::vector<float> m_threshold;
     std::vector<Target> m_targets;
 };
 

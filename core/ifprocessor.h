@@ -36,7 +36,7 @@ public:
 
 private:
     void processWhole(std::span<const std::int16_t> codes);
-    void processRamps(std::span<const std::int16_t> codes);
+    void processRamps();
     void transformSegment(const float *samples, int length);
     void accumulatePower(std::vector<float> &power);
     static void finishDb(Spectrum &s);
@@ -50,7 +50,7 @@ private:
     FftPlan m_plan;
     FftBuffer<float> m_time;   // fftLength real samples
     FftBuffer<std::complex<float>> m_freq; // binCount complex bins
-    std::vector<float> m_samples; // capture as float, DC removed
+    std::vector<float> m_samples; // per-ramp mode: the capture as float
     Spectrum m_spectrum;
     Spectrum m_up;
     Spectrum m_down;

@@ -3,6 +3,7 @@
 // the sub-bin refinement need. Buffers are sized once per configuration and reused per frame.
 
 #include <complex>
+#include <span>
 #include <vector>
 
 namespace radar {
@@ -13,9 +14,9 @@ struct Spectrum {
     std::vector<float> db;
     // Linear power, same normalisation (10 log10(power) == db); the CFAR works on it.
     std::vector<float> power;
-    // Complex spectrum of the whole capture (whole-capture mode only, else empty): the
-    // Jacobsen estimator uses it.
-    std::vector<std::complex<float>> bins;
+    // Complex spectrum of the whole capture (whole-capture mode only, else empty), a view of
+    // the processor's FFT output: the Jacobsen estimator uses it.
+    std::span<const std::complex<float>> bins;
     double binM = 0;
     double binHz = 0;
     int firstBandBin = 0;  // first bin at or above the 1 kHz edge

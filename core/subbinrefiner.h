@@ -9,6 +9,7 @@
 #include "radarconfig.h"
 
 #include <complex>
+#include <span>
 #include <vector>
 
 namespace radar {
@@ -25,7 +26,7 @@ public:
         double levelGainDb = 0;  // add to the peak bin's level
     };
     // k must have neighbours: 1 <= k <= size-2.
-    Result refineComplex(const std::vector<std::complex<float>> &bins, int k) const;
+    Result refineComplex(std::span<const std::complex<float>> bins, int k) const;
     Result refinePower(const std::vector<float> &power, int k) const;
     Input input() const { return m_input; }
 

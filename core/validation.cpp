@@ -65,7 +65,8 @@ void validateAdc(const AdcConfig &adc, std::vector<FieldError> &errors)
         return;
     }
     const long raw = static_cast<long>(adc.samples) * adc.divider;
-    if (adc.divider >= 1 && raw > kCaptureBufferSamples) {
+    const bool dividerValid = adc.divider >= ConfigLimits::dividerMin && adc.divider <= ConfigLimits::dividerMax;
+    if (dividerValid && raw > kCaptureBufferSamples) {
         errors.push_back({"samples", -222,
                           format("samples %d x divider %d = %ld exceeds the %d-sample capture buffer; allowed "
                                  "at most %d samples with divider %d",

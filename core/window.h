@@ -1,5 +1,5 @@
 #pragma once
-// Window functions (periodic-free, symmetric form) and their coherent gain.
+// Window functions in the symmetric form (both ends of the segment on the curve).
 
 #include "radarconfig.h"
 

@@ -6,15 +6,19 @@
 // real module. Deterministic: the same scene, seed and call sequence give the same samples.
 
 #include "derivedparams.h"
+#include "echo.h"
 #include "radarconfig.h"
 #include "scene.h"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace radar::sim {
+
+class EchoModel;
 
 // Where the sensor is and where its devices point at the time of an acquisition.
 struct SensorState {
@@ -47,11 +51,28 @@ public:
     bool hasTrajectory() const;
     double trajectoryDuration() const;
 
+    // Added by the simulator (not part of the lead's contract):
+    // The scene's initial sensor pose (sensor.position, sensor.heading_deg) as a state.
+    SensorState initialState() const;
+    // Ground truth: the echoes the beam sees in this state at time tS (beam pattern, materials,
+    // occlusion, multipath applied), each with its range and its expected tone level in dBFS
+    // (levelDb) for the configuration. Deterministic, no noise, does not advance the noise.
+    std::vector<Echo> visibleEchoes(const RadarConfig &config, const DerivedParams &derived, double tS,
+                                    const SensorState &state) const;
+    std::uint64_t seed() const { return m_seed; }
+    std::uint64_t acquisitionCount() const { return m_acquisitions; } // since the last seed/scene
+
 private:
     Scene m_scene;
     std::uint64_t m_seed = 0;
     std::uint64_t m_acquisitions = 0;
     // the simulator's author adds what it needs here
+    struct Cache;   // per configuration: IF synthesis and the material calibration
+    const Cache &cacheFor(const RadarConfig &config, const DerivedParams &derived) const;
+    std::shared_ptr<const EchoModel> m_model;
+    mutable std::shared_ptr<const Cache> m_cache;
+    std::vector<Echo> m_echoes;   // scratch, reused per acquisition
+    std::vector<double> m_signal; // scratch
 };
 
 } // namespace radar::sim

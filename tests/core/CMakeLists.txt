@@ -1,14 +1,2 @@
-radar_add_test_suite(core_tests
-  SOURCES
-    cfar_test.cpp
-    configjson_test.cpp
-    derivedparams_test.cpp
-    detector_test.cpp
-    framecodec_test.cpp
-    ifprocessor_test.cpp
-    sharpening_test.cpp
-    subbinrefiner_test.cpp
-    trianglepairing_test.cpp
-    validation_test.cpp
-    synthetictone.cpp
-  LIBS radar_core)
+file(GLOB core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+radar_add_test_suite(core_tests SOURCES ${core_test_sources} LIBS radar_core PkgConfig::FFTW3F)

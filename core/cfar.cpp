@@ -1,0 +1,168 @@
+#include "cfar.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace radar {
+
+Cfar::Cfar(const DetectorConfig &config, int cellScale)
+    : m_config(config), m_cellScale(std::max(1, cellScale)), m_guard(m_cellScale * config.guardCells),
+      m_training(m_cellScale * config.trainingCells)
+{
+}
+
+double Cfar::caAlpha(int n, double pfa)
+{
+    return n * (std::pow(pfa, -1.0 / n) - 1.0);
+}
+
+double Cfar::osAlpha(int n, int k, double pfa)
+{
+    // Pfa(alpha) = prod_{i=0}^{k-1} (n - i) / (n - i + alpha) falls monotonically with alpha.
+    const auto pfaOf = [&](double alpha) {
+        double logP = 0.0;
+        for (int i = 0; i < k; ++i)
+            logP += std::log((n - i) / (n - i + alpha));
+        return std::exp(logP);
+    };
+    double lo = 0.0, hi = 1.0;
+    while (pfaOf(hi) > pfa && hi < 1e12)
+        hi *= 2.0;
+    for (int iter = 0; iter < 100; ++iter) {
+        const double mid = 0.5 * (lo + hi);
+        (pfaOf(mid) > pfa ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+int Cfar::osRank(int n) const
+{
+    const int k = m_config.osRank > 0 ? m_config.osRank : (3 * n + 3) / 4;
+    return std::clamp(k, 1, std::max(1, n));
+}
+
+double Cfar::alphaFor(int n) const
+{
+    if (n < 1)
+        return 1e30; // no reference cells: nothing can be declared
+    const bool os = m_config.cfarKind == CfarKind::OrderedStatistic;
+    return os ? osAlpha(n, osRank(n), m_config.falseAlarmProbability) : caAlpha(n, m_config.falseAlarmProbability);
+}
+
+void Cfar::prepare(int size, int lo, int hi)
+{
+    m_size = size;
+    m_lo = lo;
+    m_hi = hi;
+    m_alpha.assign(static_cast<std::size_t>(size), 0.0f);
+    m_caFactor.assign(static_cast<std::size_t>(size), 0.0f);
+    std::vector<double> alphaByCells;
+    for (int i = lo; i <= hi; ++i) {
+        const int left = std::max(0, i - m_guard) - std::max(0, i - m_guard - m_training);
+        const int right = std::min(size, i + m_guard + 1 + m_training) - std::min(size, i + m_guard + 1);
+        const int cells = left + right;
+        if (static_cast<std::size_t>(cells) >= alphaByCells.size())
+            alphaByCells.resize(static_cast<std::size_t>(cells) + 1, -1.0);
+        double &alpha = alphaByCells[static_cast<std::size_t>(cells)];
+        if (alpha < 0)
+            alpha = alphaFor((cells + m_cellScale - 1) / m_cellScale);
+        m_alpha[i] = static_cast<float>(alpha);
+        m_caFactor[i] = cells > 0 ? static_cast<float>(alpha / cells) : 0.0f;
+    }
+    m_scratch.reserve(static_cast<std::size_t>(2 * m_training));
+}
+
+void Cfar::thresholds(const std::vector<float> &power, int lo, int hi, std::vector<float> &threshold)
+{
+    const int size = static_cast<int>(power.size());
+    if (size != m_size || lo != m_lo || hi != m_hi)
+        prepare(size, lo, hi);
+    threshold.resize(power.size());
+    if (m_config.cfarKind == CfarKind::OrderedStatistic)
+        osThresholds(power, threshold);
+    else
+        caThresholds(power, threshold);
+}
+
+double Cfar::noiseAt(const std::vector<float> &threshold, int i) const
+{
+    return m_alpha[i] > 0 ? threshold[i] / m_alpha[i] : 0.0;
+}
+
+void Cfar::caThresholds(const std::vector<float> &power, std::vector<float> &threshold)
+{
+    const int size = m_size, g = m_guard, t = m_training;
+    const float *p = power.data();
+    // Interior cells, whose windows [i-g-t, i-g) and [i+g+1, i+g+1+t) lie inside the spectrum,
+    // read two entries of the box sums of length t; the box sums are built by doubling, in
+    // passes that vectorise (a running sum would be one long dependency chain).
+    boxSums(p, size, t, m_box);
+    const int first = std::max(m_lo, g + t), last = std::min(m_hi, size - 1 - g - t);
+    const float *box = m_box.data();
+    const float *factor = m_caFactor.data();
+    float *out = threshold.data();
+    for (int i = first; i <= last; ++i)
+        out[i] = (box[i - g - t] + box[i + g + 1]) * factor[i];
+    // Cells near the ends have clipped windows: sum them directly.
+    auto clippedSum = [&](int a, int b) {
+        double sum = 0;
+        for (int j = std::max(0, a); j < std::min(size, b); ++j)
+            sum += p[j];
+        return sum;
+    };
+    for (int i = m_lo; i <= m_hi; ++i) {
+        if (i >= first && i <= last)
+            continue;
+        const double sum = clippedSum(i - g - t, i - g) + clippedSum(i + g + 1, i + g + 1 + t);
+        out[i] = static_cast<float>(sum * factor[i]);
+    }
+}
+
+void Cfar::boxSums(const float *p, int size, int length, std::vector<float> &out)
+{
+    // out[i] = p[i] + ... + p[i + length - 1] for i in [0, size - length].
+    const int n = size - length + 1;
+    out.assign(static_cast<std::size_t>(std::max(n, 0)), 0.0f);
+    if (n <= 0 || length <= 0)
+        return;
+    m_level.assign(p, p + size); // sums of windows of `span` values
+    int span = 1, offset = 0;
+    for (int bits = length; bits > 0; bits >>= 1) {
+        if (bits & 1) {
+            for (int i = 0; i < n; ++i)
+                out[i] += m_level[i + offset];
+            offset += span;
+        }
+        if (bits > 1) {
+            const int valid = size - 2 * span + 1;
+            for (int i = 0; i < valid; ++i)
+                m_level[i] += m_level[i + span];
+            span *= 2;
+        }
+    }
+}
+
+void Cfar::osThresholds(const std::vector<float> &power, std::vector<float> &threshold)
+{
+    const int size = m_size, g = m_guard, t = m_training;
+    for (int i = m_lo; i <= m_hi; ++i) {
+        m_scratch.clear();
+        for (int j = std::max(0, i - g - t); j < std::max(0, i - g); ++j)
+            m_scratch.push_back(power[j]);
+        for (int j = std::min(size, i + g + 1); j < std::min(size, i + g + 1 + t); ++j)
+            m_scratch.push_back(power[j]);
+        if (m_scratch.empty()) {
+            threshold[i] = 0.0f;
+            continue;
+        }
+        const int independent = std::max(1, static_cast<int>(m_scratch.size() + m_cellScale - 1) / m_cellScale);
+        // The k-th of `independent` cells sits at the same quantile of the padded cells.
+        const int k = osRank(independent);
+        const double position = std::ceil(static_cast<double>(k) * m_scratch.size() / independent) - 1.0;
+        const auto index = static_cast<std::size_t>(std::clamp(position, 0.0, m_scratch.size() - 1.0));
+        std::nth_element(m_scratch.begin(), m_scratch.begin() + static_cast<std::ptrdiff_t>(index), m_scratch.end());
+        threshold[i] = m_scratch[index] * m_alpha[i];
+    }
+}
+
+} // namespace radar

@@ -1,0 +1,73 @@
+#include "fftplan.h"
+
+#include <fftw3.h>
+
+#include <map>
+#include <mutex>
+
+namespace radar {
+namespace {
+
+std::mutex &plannerMutex()
+{
+    static std::mutex m;
+    return m;
+}
+
+// Plans live as long as the process: a handful of lengths are ever used, and keeping them
+// avoids re-planning when a configuration is switched back and forth.
+std::map<int, fftwf_plan> &planCache()
+{
+    static std::map<int, fftwf_plan> cache;
+    return cache;
+}
+
+fftwf_plan planFor(int n)
+{
+    std::lock_guard lock(plannerMutex());
+    auto &cache = planCache();
+    if (auto it = cache.find(n); it != cache.end())
+        return it->second;
+    // Planned on scratch arrays: FFTW_MEASURE overwrites them, and execution later uses the
+    // new-array interface on buffers with the same (fftwf_malloc) alignment. The input is
+    // preserved (r2c default), so the zero padding of a buffer stays zero between frames.
+    float *in = fftwf_alloc_real(static_cast<std::size_t>(n));
+    fftwf_complex *out = fftwf_alloc_complex(static_cast<std::size_t>(n / 2 + 1));
+    fftwf_plan plan = fftwf_plan_dft_r2c_1d(n, in, out, FFTW_MEASURE | FFTW_PRESERVE_INPUT);
+    fftwf_free(in);
+    fftwf_free(out);
+    cache.emplace(n, plan);
+    return plan;
+}
+
+} // namespace
+
+template <typename T>
+FftBuffer<T>::FftBuffer(std::size_t n)
+    : m_data(static_cast<T *>(fftwf_malloc(sizeof(T) * (n ? n : 1)))), m_size(n)
+{
+    if (!m_data)
+        throw std::bad_alloc();
+    for (std::size_t i = 0; i < n; ++i)
+        m_data[i] = T{};
+}
+
+template <typename T>
+void FftBuffer<T>::Free::operator()(T *p) const
+{
+    fftwf_free(p);
+}
+
+template class FftBuffer<float>;
+template class FftBuffer<std::complex<float>>;
+
+FftPlan::FftPlan(int n) : m_length(n), m_plan(planFor(n)) {}
+
+void FftPlan::execute(float *in, std::complex<float> *out) const
+{
+    // std::complex<float> is layout-compatible with fftwf_complex (FFTW manual, 4.1.1).
+    fftwf_execute_dft_r2c(static_cast<fftwf_plan>(const_cast<void *>(m_plan)), in,
+                          reinterpret_cast<fftwf_complex *>(out));
+}
+
+} // namespace radar

@@ -1,0 +1,186 @@
+#include "ifprocessor.h"
+
+#include "fastmath.h"
+#include "physics.h"
+#include "window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace radar {
+namespace {
+
+int rampWindowLength(const DerivedParams &d)
+{
+    return std::max(1, static_cast<int>(std::floor(d.samplesPerRamp)) - d.transitionSamples);
+}
+
+int rampCount(const RadarConfig &c, const DerivedParams &d)
+{
+    // Only ramps whose valid part lies wholly inside the capture.
+    int n = 0;
+    while (true) {
+        const long start = std::lround(n * d.samplesPerRamp) + d.transitionSamples;
+        if (start + rampWindowLength(d) > c.adc.samples)
+            return n;
+        ++n;
+    }
+}
+
+} // namespace
+
+IfProcessor::IfProcessor(const RadarConfig &config) : m_config(config), m_derived(derive(config))
+{
+    const bool perRamp = config.processing.ramps == RampProcessing::PerRamp && m_derived.rampsPerCapture >= 0.95;
+    m_windowLength = perRamp ? std::min(rampWindowLength(m_derived), config.adc.samples) : config.adc.samples;
+    m_window = makeWindow(config.processing.window, m_windowLength);
+    // A sine of amplitude A at a bin centre gives |X| = A * sum(w) / 2; normalise so that a
+    // full-scale sine (A = 2048 codes) reads power 1, i.e. 0 dBFS, for every window and padding.
+    const double coherent = std::accumulate(m_window.begin(), m_window.end(), 0.0);
+    const double scale = 2.0 / (coherent * kAdcFullScaleCode);
+    m_powerScale = static_cast<float>(scale * scale);
+    const int fftLength = std::max(2, m_windowLength * config.processing.padding);
+    // Per-ramp segments are padded to the whole capture's FFT length so that every mode shares
+    // the protocol's range axis (bin i at i * bin_m).
+    const int length = perRamp ? std::max(m_derived.fftLength, fftLength) : m_derived.fftLength;
+    m_plan = FftPlan(length);
+    m_time = FftBuffer<float>(static_cast<std::size_t>(length));
+    m_freq = FftBuffer<std::complex<float>>(static_cast<std::size_t>(length / 2 + 1));
+    m_samples.assign(static_cast<std::size_t>(config.adc.samples), 0.0f);
+    initSpectrum(m_spectrum, !perRamp);
+    if (perRamp && config.dds.pattern == SweepPattern::Triangle) {
+        initSpectrum(m_up, false);
+        initSpectrum(m_down, false);
+    }
+}
+
+void IfProcessor::initSpectrum(Spectrum &s, bool withComplex) const
+{
+    const auto bins = static_cast<std::size_t>(m_derived.binCount);
+    s.db.assign(bins, 0.0f);
+    s.power.assign(bins, 0.0f);
+    if (withComplex)
+        s.bins = std::span<const std::complex<float>>(m_freq.data(), bins);
+    s.binM = m_derived.binM;
+    s.binHz = m_derived.binHz;
+    s.firstBandBin = std::clamp(static_cast<int>(std::ceil(kIfLowEdgeHz / m_derived.binHz)), 1, m_derived.binCount - 2);
+    const double top = std::min(kIfHighEdgeHz, m_derived.sampleRateHz / 2.0);
+    s.lastBandBin = std::clamp(static_cast<int>(std::floor(top / m_derived.binHz)), s.firstBandBin, m_derived.binCount - 2);
+}
+
+const Spectrum &IfProcessor::process(std::span<const std::int16_t> codes)
+{
+    const std::size_t n = std::min(codes.size(), m_samples.size());
+    if (m_spectrum.bins.empty()) {
+        for (std::size_t i = 0; i < n; ++i)
+            m_samples[i] = codes[i];
+        std::fill(m_samples.begin() + static_cast<std::ptrdiff_t>(n), m_samples.end(), 0.0f);
+        processRamps();
+    } else {
+        processWhole(codes.first(n));
+    }
+    return m_spectrum;
+}
+
+void IfProcessor::processWhole(std::span<const std::int16_t> codes)
+{
+    // Conversion, DC removal and window in one pass straight from the ADC codes. A short
+    // capture is zero-filled up to the configured length (the rest of the buffer already is).
+    std::int64_t sum = 0;
+    for (std::int16_t c : codes)
+        sum += c;
+    const float mean = codes.empty() ? 0.0f : static_cast<float>(sum) / static_cast<float>(codes.size());
+    float *time = m_time.data();
+    const float *w = m_window.data();
+    const std::size_t n = codes.size();
+    for (std::size_t i = 0; i < n; ++i)
+        time[i] = (static_cast<float>(codes[i]) - mean) * w[i];
+    std::fill(time + n, time + m_windowLength, 0.0f);
+    m_plan.execute(time, m_freq.data());
+    const std::complex<float> *x = m_freq.data();
+    float *power = m_spectrum.power.data();
+    const float scale = m_powerScale;
+    for (std::size_t k = 0; k < m_spectrum.power.size(); ++k)
+        power[k] = (x[k].real() * x[k].real() + x[k].imag() * x[k].imag()) * scale;
+    finishDb(m_spectrum);
+}
+
+void IfProcessor::processRamps()
+{
+    const bool triangle = !m_up.db.empty();
+    std::fill(m_spectrum.power.begin(), m_spectrum.power.end(), 0.0f);
+    if (triangle) {
+        std::fill(m_up.power.begin(), m_up.power.end(), 0.0f);
+        std::fill(m_down.power.begin(), m_down.power.end(), 0.0f);
+    }
+    const int ramps = rampCount(m_config, m_derived);
+    int upRamps = 0;
+    for (int r = 0; r < ramps; ++r) {
+        const long start = std::lround(r * m_derived.samplesPerRamp) + m_derived.transitionSamples;
+        transformSegment(m_samples.data() + start, m_windowLength);
+        accumulatePower(m_spectrum.power);
+        if (triangle) // each acquisition starts a fresh cycle with an up-sweep
+            accumulatePower(r % 2 == 0 ? m_up.power : m_down.power);
+        upRamps += r % 2 == 0;
+    }
+    auto average = [](Spectrum &s, int count) {
+        if (count > 1) {
+            const float inv = 1.0f / static_cast<float>(count);
+            for (float &p : s.power)
+                p *= inv;
+        }
+        finishDb(s);
+    };
+    average(m_spectrum, ramps);
+    if (triangle) {
+        average(m_up, upRamps);
+        average(m_down, ramps - upRamps);
+    }
+}
+
+void IfProcessor::transformSegment(const float *samples, int length)
+{
+    // DC removal per segment: the AGC and the ADC's mid-scale offset leave a DC level whose
+    // leakage would bury the near bins.
+    float mean = 0.0f;
+    for (int i = 0; i < length; ++i)
+        mean += samples[i];
+    mean /= static_cast<float>(length);
+    float *time = m_time.data();
+    const float *w = m_window.data();
+    const int windowed = std::min(length, m_windowLength);
+    for (int i = 0; i < windowed; ++i)
+        time[i] = (samples[i] - mean) * w[i];
+    m_plan.execute(time, m_freq.data());
+}
+
+void IfProcessor::accumulatePower(std::vector<float> &power)
+{
+    const std::complex<float> *x = m_freq.data();
+    const float scale = m_powerScale;
+    const std::size_t bins = power.size();
+    for (std::size_t k = 0; k < bins; ++k) {
+        const float re = x[k].real(), im = x[k].imag();
+        power[k] += (re * re + im * im) * scale;
+    }
+}
+
+void IfProcessor::finishDb(Spectrum &s)
+{
+    float *db = s.db.data();
+    const float *p = s.power.data();
+    const std::size_t bins = s.db.size();
+    for (std::size_t k = 0; k < bins; ++k)
+        db[k] = fastPowerToDb(p[k]);
+}
+
+std::vector<double> IfProcessor::rangeAxis() const
+{
+    std::vector<double> axis(static_cast<std::size_t>(m_derived.binCount));
+    for (std::size_t i = 0; i < axis.size(); ++i)
+        axis[i] = static_cast<double>(i) * m_derived.binM;
+    return axis;
+}
+
+} // namespace radar

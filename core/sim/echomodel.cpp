@@ -1,0 +1,247 @@
+#include "echomodel.h"
+
+#include "moverpath.h"
+#include "receiver.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace radar::sim {
+namespace {
+
+constexpr double kReferenceRcsDbsm = 10.0;   // the reference corner reflector
+constexpr double kSurfaceReferenceM = 3.0;   // a surface at 3 m echoes like the reference reflector at 3 m
+constexpr double kStrongReflectorDbsm = 0.0; // multipath needs a strong primary...
+constexpr double kMirrorReflectivityDb = -6.0; // ...and a reflective secondary
+constexpr double kMinAmplitude = 1e-9;       // below the ADC's resolution by far
+constexpr double kMinRangeM = 0.05;
+constexpr double kSampleHalfWidthM = 50.0;   // "large enough to fill the beam"
+constexpr double kSampleHeightM = 1000.0;
+
+double lobeK(double widthDeg)
+{
+    const double half = degToRad(widthDeg) / 2.0;
+    return std::log(2.0) / (half * half);
+}
+
+} // namespace
+
+EchoModel::EchoModel(const Scene &scene)
+    : m_reflectors(scene.reflectors), m_movers(scene.movers), m_beam(scene.sensor), m_sampleDistanceM(scene.sampleDistanceM)
+{
+    for (const auto &[name, m] : scene.materials) {
+        m_names.push_back(name);
+        m_materials.push_back(m);
+    }
+    for (std::size_t i = 0; i < scene.walls.size(); ++i) {
+        const Wall &w = scene.walls[i];
+        m_surfaces.push_back({Vec2(w.from), Vec2(w.to), w.height[0], w.height[1], materialIndex(w.material),
+                              EchoKind::Surface, static_cast<int>(i)});
+    }
+    int source = static_cast<int>(scene.walls.size());
+    for (const Polygon &p : scene.polygons) {
+        for (std::size_t k = 0; k < p.points.size(); ++k)
+            m_surfaces.push_back({Vec2(p.points[k]), Vec2(p.points[(k + 1) % p.points.size()]), p.height[0], p.height[1],
+                                  materialIndex(p.material), EchoKind::Surface, source++});
+    }
+}
+
+int EchoModel::materialIndex(const std::string &name) const
+{
+    const auto it = std::find(m_names.begin(), m_names.end(), name);
+    return it == m_names.end() ? -1 : static_cast<int>(it - m_names.begin());
+}
+
+double EchoModel::pointAmplitude(double rcsDbsm, double rangeM)
+{
+    return Receiver::radarConstant() * std::pow(10.0, rcsDbsm / 20.0) / (rangeM * rangeM);
+}
+
+double EchoModel::surfaceAmplitude(double rangeM)
+{
+    return Receiver::radarConstant() * std::pow(10.0, kReferenceRcsDbsm / 20.0) / (kSurfaceReferenceM * rangeM);
+}
+
+EchoModel::Pose EchoModel::pose(const SensorState &s) const
+{
+    Pose p;
+    p.boresight = degToRad(s.headingDeg + s.panDeg + s.sweeperDeg);
+    p.tilt = degToRad(s.tiltDeg);
+    p.p = Vec2(s.x, s.y) + Vec2(std::cos(p.boresight), std::sin(p.boresight)) * s.stageM;
+    p.z = s.z;
+    return p;
+}
+
+double EchoModel::transmission(const std::vector<Surface> &surfaces, Vec2 from, double zFrom, Vec2 to, double zTo, int skip,
+                               const MaterialFactors &f) const
+{
+    double t = 1.0;
+    for (std::size_t i = 0; i < surfaces.size(); ++i) {
+        if (static_cast<int>(i) == skip)
+            continue;
+        const Surface &s = surfaces[i];
+        const auto u = crossing(from, to, s.a, s.b);
+        if (!u)
+            continue;
+        const double z = zFrom + *u * (zTo - zFrom);
+        if (z >= s.bottom && z <= s.top)
+            t *= f.transmit[static_cast<std::size_t>(s.material)];
+    }
+    return t;
+}
+
+void EchoModel::pointEcho(const std::vector<Surface> &surfaces, const Pose &pose, Vec2 at, double z, double rcsDbsm,
+                          const MaterialFactors &f, Echo echo, std::vector<Echo> &out) const
+{
+    const Vec2 d = at - pose.p;
+    const double horizontal = d.norm();
+    const double range = std::hypot(horizontal, z - pose.z);
+    if (range < kMinRangeM)
+        return;
+    const double az = std::atan2(d.y, d.x) - pose.boresight;
+    const double el = std::atan2(z - pose.z, horizontal) - pose.tilt;
+    const double g = m_beam.gain(az, el);
+    if (g <= 0)
+        return;
+    echo.amplitude = pointAmplitude(rcsDbsm, range) * std::sqrt(g) * transmission(surfaces, pose.p, pose.z, at, z, -1, f);
+    if (echo.amplitude < kMinAmplitude)
+        return;
+    echo.rangeM = range;
+    echo.x = at.x, echo.y = at.y, echo.z = z;
+    out.push_back(echo);
+}
+
+void EchoModel::surfaceEcho(const std::vector<Surface> &surfaces, int index, const Pose &pose, const MaterialFactors &f,
+                            std::vector<Echo> &out) const
+{
+    const Surface &s = surfaces[static_cast<std::size_t>(index)];
+    const Material &m = m_materials[static_cast<std::size_t>(s.material)];
+    const Vec2 dir = s.b - s.a;
+    const Vec2 foot = s.a + dir * ((pose.p - s.a).dot(dir) / dir.dot(dir));
+    const double dPerp = (foot - pose.p).norm();
+    if (dPerp < kMinRangeM)
+        return;
+    // Angles measured from the surface normal (= incidence angle), as seen from the sensor.
+    const double normal = std::atan2(foot.y - pose.p.y, foot.x - pose.p.x);
+    const double alphaA = wrapPi(std::atan2(s.a.y - pose.p.y, s.a.x - pose.p.x) - normal);
+    const double alphaB = wrapPi(std::atan2(s.b.y - pose.p.y, s.b.x - pose.p.x) - normal);
+    const double lo = std::min(alphaA, alphaB), hi = std::max(alphaA, alphaB);
+    const double footOffset = wrapPi(normal - pose.boresight); // boresight angle of the normal
+    const double kBeam = m_beam.azimuthCoefficient(), kSpec = lobeK(m.visibilityDeg);
+    const double floor = std::pow(10.0, m.diffuseDb / 10.0);
+    auto response = [&](double alpha) {
+        return m_beam.azimuthGain(footOffset + alpha) * (floor + (1.0 - floor) * std::exp(-kSpec * alpha * alpha));
+    };
+    // The product of the two Gaussians peaks between the normal and the boresight; the floor
+    // term alone peaks on the boresight. Both clamped to the segment.
+    const double specular = std::clamp(-kBeam * footOffset / (kBeam + kSpec), lo, hi);
+    const double diffuse = std::clamp(-footOffset, lo, hi);
+    const double alpha = response(specular) >= response(diffuse) ? specular : diffuse;
+    double g = response(alpha);
+    const double horizontal = dPerp / std::cos(alpha);
+    const Vec2 at = pose.p + Vec2(std::cos(normal + alpha), std::sin(normal + alpha)) * horizontal;
+    // A vertical surface reflects specularly only a horizontal ray; a sensor above or below it
+    // sees its nearest edge through the diffuse floor.
+    double z = pose.z;
+    if (pose.z < s.bottom || pose.z > s.top) {
+        z = std::clamp(pose.z, s.bottom, s.top);
+        g *= floor;
+    }
+    const double el = std::atan2(z - pose.z, horizontal) - pose.tilt;
+    g *= m_beam.elevationGain(el);
+    const double range = std::hypot(horizontal, z - pose.z);
+    Echo e;
+    e.kind = s.kind;
+    e.source = s.source;
+    e.phaseRad = kPi;
+    e.amplitude = surfaceAmplitude(range) * f.reflect[static_cast<std::size_t>(s.material)] * std::sqrt(g) *
+                  transmission(surfaces, pose.p, pose.z, at, z, index, f);
+    if (e.amplitude < kMinAmplitude || g <= 0)
+        return;
+    e.rangeM = range;
+    e.x = at.x, e.y = at.y, e.z = z;
+    out.push_back(e);
+}
+
+void EchoModel::multipathEchoes(const std::vector<Surface> &surfaces, const Pose &pose, const MaterialFactors &f,
+                                std::vector<Echo> &out) const
+{
+    for (std::size_t r = 0; r < m_reflectors.size(); ++r) {
+        const Reflector &ref = m_reflectors[r];
+        if (ref.rcsDbsm < kStrongReflectorDbsm)
+            continue;
+        const Vec2 target(ref.position[0], ref.position[1]);
+        for (std::size_t i = 0; i < surfaces.size(); ++i) {
+            const Surface &s = surfaces[i];
+            const Material &m = m_materials[static_cast<std::size_t>(s.material)];
+            if (m.reflectivityDb < kMirrorReflectivityDb || side(pose.p, s.a, s.b) * side(target, s.a, s.b) <= 0)
+                continue;
+            const Vec2 image = mirror(target, s.a, s.b);
+            const auto u = crossing(pose.p, image, s.a, s.b);
+            if (!u)
+                continue;
+            const double zBounce = pose.z + *u * (ref.position[2] - pose.z);
+            if (zBounce < s.bottom || zBounce > s.top)
+                continue;
+            const Vec2 bounce = pose.p + (image - pose.p) * *u;
+            // Two specular bounces (out and back), each keeping 10^(reflectivity/10) of the power.
+            const double mirrorPower = std::min(1.0, std::pow(10.0, m.reflectivityDb / 10.0));
+            Echo e;
+            e.kind = EchoKind::Multipath;
+            e.source = static_cast<int>(r);
+            const double legs = transmission(surfaces, pose.p, pose.z, bounce, zBounce, static_cast<int>(i), f) *
+                                transmission(surfaces, bounce, zBounce, target, ref.position[2], static_cast<int>(i), f);
+            std::vector<Echo> one;
+            pointEcho({}, pose, image, ref.position[2], ref.rcsDbsm, f, e, one);
+            for (Echo &x : one) {
+                x.amplitude *= mirrorPower * legs;
+                if (x.amplitude >= kMinAmplitude)
+                    out.push_back(x);
+            }
+        }
+    }
+}
+
+void EchoModel::echoes(const SensorState &state, double tS, const MaterialFactors &f, std::vector<Echo> &out) const
+{
+    out.clear();
+    const Pose p = pose(state);
+    std::vector<Surface> local;
+    const std::vector<Surface> *surfaces = &m_surfaces;
+    if (state.sampleMaterial) {
+        // The sample stands across the beam at the scene's sample distance, filling it.
+        const int mat = materialIndex(*state.sampleMaterial);
+        if (mat >= 0) {
+            local = m_surfaces;
+            const Vec2 ahead(std::cos(p.boresight), std::sin(p.boresight));
+            const Vec2 across(-ahead.y, ahead.x);
+            const Vec2 centre = p.p + ahead * m_sampleDistanceM;
+            local.push_back({centre - across * kSampleHalfWidthM, centre + across * kSampleHalfWidthM, -kSampleHeightM,
+                             kSampleHeightM, mat, EchoKind::Sample, -1});
+            surfaces = &local;
+        }
+    }
+    for (std::size_t i = 0; i < surfaces->size(); ++i)
+        surfaceEcho(*surfaces, static_cast<int>(i), p, f, out);
+    for (std::size_t i = 0; i < m_reflectors.size(); ++i) {
+        const Reflector &r = m_reflectors[i];
+        Echo e;
+        e.kind = EchoKind::Reflector;
+        e.source = static_cast<int>(i);
+        pointEcho(*surfaces, p, Vec2(r.position[0], r.position[1]), r.position[2], r.rcsDbsm, f, e, out);
+    }
+    for (std::size_t i = 0; i < m_movers.size(); ++i) {
+        const Mover &m = m_movers[i];
+        const MoverState ms = moverState(m, tS);
+        Echo e;
+        e.kind = EchoKind::Mover;
+        e.source = static_cast<int>(i);
+        const Vec2 los = ms.position - p.p;
+        const double dist = los.norm();
+        e.radialSpeedMps = dist > 0 ? -ms.velocity.dot(los) / dist : 0.0;
+        pointEcho(*surfaces, p, ms.position, m.z < 0 ? p.z : m.z, m.rcsDbsm, f, e, out);
+    }
+    multipathEchoes(*surfaces, p, f, out);
+}
+
+} // namespace radar::sim
