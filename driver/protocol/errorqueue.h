@@ -1,0 +1,31 @@
+#pragma once
+// A connection's SCPI error queue: 32 entries, oldest first; on overflow the newest entry is
+// replaced by -350 "Queue overflow" (SCPI-99 21.8).
+
+#include "scpierror.h"
+
+#include <deque>
+#include <string>
+
+namespace radar::protocol {
+
+class ErrorQueue {
+public:
+    static constexpr std::size_t kCapacity = 32;
+
+    void push(int code, std::string message);
+    void push(const ScpiError &error) { push(error.code, error.message()); }
+    // Pops the oldest entry as `<code>,"<message>"`, or `0,"No error"`.
+    std::string popLine();
+    std::size_t count() const { return m_entries.size(); }
+    void clear() { m_entries.clear(); }
+
+private:
+    struct Entry {
+        int code;
+        std::string message;
+    };
+    std::deque<Entry> m_entries;
+};
+
+} // namespace radar::protocol

@@ -1,0 +1,342 @@
+#include "acquisitionengine.h"
+
+#include "configjson.h"
+#include "framecodec.h"
+#include "signalchain.h"
+#include "validation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+namespace radar::server {
+
+namespace {
+
+SharedBytes encodeBlock(const Frame &frame, std::vector<std::uint8_t> &scratch)
+{
+    scratch.clear();
+    encodeFrame(frame, scratch);
+    return std::make_shared<const std::string>(makeBlock(scratch.data(), scratch.size()));
+}
+
+std::string targetsLine(std::uint64_t seq, const std::vector<Target> &targets)
+{
+    std::string s = "{\"seq\":" + std::to_string(seq) + ",\"targets\":[";
+    char buf[96];
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        std::snprintf(buf, sizeof buf, "%s{\"range_m\":%.6g,\"level_db\":%.4g}", i ? "," : "", targets[i].rangeM, targets[i].levelDb);
+        s += buf;
+    }
+    s += "]}\n";
+    return s;
+}
+
+} // namespace
+
+// Processing state of the current configuration: rebuilt when config_id changes.
+class AcquisitionEngine::Processor {
+public:
+    explicit Processor(const RadarConfig &config) : m_chain(config) {}
+    SignalChain &chain() { return m_chain; }
+
+private:
+    SignalChain m_chain;
+};
+
+AcquisitionEngine::AcquisitionEngine(std::unique_ptr<Backend> backend, bool fast, std::size_t ringFrames)
+    : m_backend(std::move(backend)), m_fast(fast), m_ring(ringFrames), m_epoch(std::chrono::steady_clock::now())
+{
+    for (int i = 0; i < 2; ++i)
+        m_free.push_back(std::make_unique<Capture>());
+}
+
+AcquisitionEngine::~AcquisitionEngine()
+{
+    stop();
+}
+
+bool AcquisitionEngine::start(std::string &error)
+{
+    if (!m_backend->open(error))
+        return false;
+    RadarConfig config = m_config;
+    if (!m_backend->configure(config, derive(config), error))
+        return false;
+    m_running = true;
+    m_acqDone = false;
+    m_acqThread = std::thread([this] { acquisitionLoop(); });
+    m_procThread = std::thread([this] { processingLoop(); });
+    return true;
+}
+
+void AcquisitionEngine::stop()
+{
+    {
+        std::lock_guard lock(m_mutex);
+        m_running = false;
+    }
+    m_workCv.notify_all();
+    {
+        std::lock_guard lock(m_bufferMutex);
+    }
+    m_bufferCv.notify_all();
+    if (m_acqThread.joinable())
+        m_acqThread.join();
+    m_bufferCv.notify_all();
+    if (m_procThread.joinable())
+        m_procThread.join();
+}
+
+void AcquisitionEngine::setFrameListener(std::function<void()> listener)
+{
+    std::lock_guard lock(m_mutex);
+    m_listener = std::move(listener);
+}
+
+RadarConfig AcquisitionEngine::config() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_config;
+}
+
+std::uint32_t AcquisitionEngine::configId() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_configId;
+}
+
+protocol::ScpiError AcquisitionEngine::setConfig(const RadarConfig &config)
+{
+    auto errors = validate(config);
+    if (!errors.empty()) {
+        int code = errors.front().scpiCode;
+        for (const auto &e : errors) {
+            if (e.scpiCode == protocol::code::SettingsConflict)
+                code = protocol::code::SettingsConflict;
+        }
+        return {code, joinMessages(errors)};
+    }
+    std::lock_guard lock(m_mutex);
+    if (!(config == m_config)) {
+        m_config = config;
+        ++m_configId;
+    }
+    return {};
+}
+
+void AcquisitionEngine::setContinuous(bool on)
+{
+    {
+        std::lock_guard lock(m_mutex);
+        m_continuous = on;
+    }
+    m_workCv.notify_all();
+}
+
+bool AcquisitionEngine::continuous() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_continuous;
+}
+
+std::uint64_t AcquisitionEngine::requestMeasurement()
+{
+    std::uint64_t ticket;
+    {
+        std::lock_guard lock(m_mutex);
+        ticket = m_nextSeq;
+        m_maxTicket = std::max(m_maxTicket, ticket);
+    }
+    m_workCv.notify_all();
+    return ticket;
+}
+
+void AcquisitionEngine::setPose(const Pose &pose)
+{
+    std::lock_guard lock(m_mutex);
+    m_pose = pose;
+}
+
+Pose AcquisitionEngine::pose() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_pose;
+}
+
+double AcquisitionEngine::nowS() const
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_epoch).count();
+}
+
+std::string AcquisitionEngine::lastError() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_lastError;
+}
+
+void AcquisitionEngine::setError(const std::string &error)
+{
+    std::lock_guard lock(m_mutex);
+    m_lastError = error;
+}
+
+bool AcquisitionEngine::waitForWork()
+{
+    std::unique_lock lock(m_mutex);
+    m_workCv.wait(lock, [this] { return !m_running || m_continuous || m_nextSeq <= m_maxTicket; });
+    return m_running;
+}
+
+bool AcquisitionEngine::applyPendingConfig(RadarConfig &config, DerivedParams &derived, std::uint32_t &id)
+{
+    std::uint32_t wanted;
+    RadarConfig next;
+    {
+        std::lock_guard lock(m_mutex);
+        wanted = m_configId;
+        next = m_config;
+    }
+    if (wanted == id)
+        return true;
+    DerivedParams nextDerived = derive(next);
+    std::string error;
+    if (!m_backend->configure(next, nextDerived, error)) {
+        setError("backend refused the configuration: " + error);
+        return false;
+    }
+    config = next;
+    derived = nextDerived;
+    id = wanted;
+    return true;
+}
+
+AcquireContext AcquisitionEngine::makeContext(double tS) const
+{
+    AcquireContext c;
+    c.tS = tS;
+    MotionSnapshot m = m_motion.snapshot(tS);
+    c.panDeg = m.panDeg;
+    c.tiltDeg = m.tiltDeg;
+    c.sweeperDeg = m.sweeperDeg;
+    c.stageM = m.stageM;
+    if (auto driven = m_backend->drivenPose(tS))
+        c.pose = *driven;
+    else
+        c.pose = pose();
+    return c;
+}
+
+void AcquisitionEngine::acquisitionLoop()
+{
+    RadarConfig config;
+    DerivedParams derived;
+    std::uint32_t id = 0; // forces the first apply
+    auto nextStart = std::chrono::steady_clock::now();
+    while (waitForWork()) {
+        if (!applyPendingConfig(config, derived, id)) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+            continue;
+        }
+        std::unique_ptr<Capture> capture;
+        {
+            std::unique_lock lock(m_bufferMutex);
+            m_bufferCv.wait(lock, [this] { return !m_free.empty() || !m_running; });
+            if (m_free.empty())
+                break;
+            capture = std::move(m_free.front());
+            m_free.pop_front();
+        }
+        auto start = std::chrono::steady_clock::now();
+        if (!m_fast && m_backend->needsPacing() && start < nextStart) {
+            std::this_thread::sleep_until(nextStart);
+            start = nextStart;
+        }
+        {
+            std::lock_guard lock(m_mutex);
+            capture->seq = m_nextSeq++;
+        }
+        capture->tNs = static_cast<std::uint64_t>(
+            std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+        capture->configId = id;
+        capture->config = config;
+        capture->context = makeContext(std::chrono::duration<double>(start - m_epoch).count());
+        std::string error;
+        if (!m_backend->acquire(capture->context, capture->codes, error)) {
+            setError("acquisition failed: " + error);
+            capture->codes.assign(static_cast<std::size_t>(config.adc.samples), 0);
+        }
+        ++m_acquired;
+        // Next start one module frame period after this one; a late start does not try to catch up.
+        auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(derived.framePeriodS));
+        nextStart = std::max(start + period, std::chrono::steady_clock::now() - period);
+        {
+            std::lock_guard lock(m_bufferMutex);
+            m_filled.push_back(std::move(capture));
+        }
+        m_bufferCv.notify_all();
+    }
+    {
+        std::lock_guard lock(m_bufferMutex);
+        m_acqDone = true;
+    }
+    m_bufferCv.notify_all();
+}
+
+void AcquisitionEngine::processingLoop()
+{
+    std::unique_ptr<Processor> processor;
+    std::uint32_t processorId = 0;
+    std::vector<std::uint8_t> scratch;
+    Frame frame;
+    while (true) {
+        std::unique_ptr<Capture> capture;
+        {
+            std::unique_lock lock(m_bufferMutex);
+            m_bufferCv.wait(lock, [this] { return !m_filled.empty() || m_acqDone; });
+            if (m_filled.empty())
+                return;
+            capture = std::move(m_filled.front());
+            m_filled.pop_front();
+        }
+        if (!processor || processorId != capture->configId) {
+            processor = std::make_unique<Processor>(capture->config);
+            processorId = capture->configId;
+        }
+        RingEntry entry;
+        entry.seq = capture->seq;
+        entry.configId = capture->configId;
+        frame.seq = capture->seq;
+        frame.tNs = capture->tNs;
+        frame.configId = capture->configId;
+        frame.sweeperDeg = static_cast<float>(capture->context.sweeperDeg);
+        frame.panDeg = static_cast<float>(capture->context.panDeg);
+        frame.tiltDeg = static_cast<float>(capture->context.tiltDeg);
+        frame.pose = capture->context.pose;
+        frame.kind = FrameKind::If;
+        frame.ifCodes = capture->codes;
+        frame.spectrumDb.clear();
+        entry.ifBlock = encodeBlock(frame, scratch);
+        auto result = processor->chain().run(capture->codes);
+        frame.kind = FrameKind::Spectrum;
+        frame.ifCodes.clear();
+        frame.spectrumDb = result.spectrum->db;
+        entry.spectrumBlock = encodeBlock(frame, scratch);
+        entry.targetsLine = std::make_shared<const std::string>(targetsLine(capture->seq, *result.targets));
+        m_ring.push(std::move(entry));
+        {
+            std::lock_guard lock(m_bufferMutex);
+            m_free.push_back(std::move(capture));
+        }
+        m_bufferCv.notify_all();
+        std::function<void()> listener;
+        {
+            std::lock_guard lock(m_mutex);
+            listener = m_listener;
+        }
+        if (listener)
+            listener();
+    }
+}
+
+} // namespace radar::server

@@ -1,0 +1,106 @@
+#pragma once
+// The measurement pipeline after the thesis (4.3.5): an acquisition thread fills one of two raw
+// buffers while the processing thread turns the other into IF and spectrum frames and target
+// lists, which go into the ring of recent frames. A configuration change is picked up at the
+// next acquisition boundary, so a frame never mixes two configurations.
+
+#include "backend.h"
+#include "framering.h"
+#include "motiondevices.h"
+#include "scpierror.h"
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace radar::server {
+
+class AcquisitionEngine {
+public:
+    AcquisitionEngine(std::unique_ptr<Backend> backend, bool fast, std::size_t ringFrames);
+    ~AcquisitionEngine();
+
+    bool start(std::string &error);
+    void stop();
+
+    // Called (from the processing thread) after each frame entered the ring.
+    void setFrameListener(std::function<void()> listener);
+
+    RadarConfig config() const;
+    std::uint32_t configId() const;
+    // Validates with core's validate(); refused whole with -222/-221 and nothing changes.
+    // An accepted change that differs from the current one bumps config_id.
+    protocol::ScpiError setConfig(const RadarConfig &config);
+
+    void setContinuous(bool on);
+    bool continuous() const;
+    // Starts one acquisition; returns the seq its frame will carry.
+    std::uint64_t requestMeasurement();
+
+    void setPose(const Pose &pose);
+    Pose pose() const;
+
+    double nowS() const;
+    FrameRing &ring() { return m_ring; }
+    MotionDevices &motion() { return m_motion; }
+    Backend &backend() { return *m_backend; }
+    std::string lastError() const;
+    std::uint64_t acquisitions() const { return m_acquired.load(); }
+
+private:
+    struct Capture {
+        std::uint64_t seq = 0;
+        std::uint64_t tNs = 0;
+        std::uint32_t configId = 0;
+        RadarConfig config;
+        AcquireContext context;
+        std::vector<std::int16_t> codes;
+    };
+    class Processor;
+
+    void acquisitionLoop();
+    void processingLoop();
+    bool waitForWork();
+    bool applyPendingConfig(RadarConfig &config, DerivedParams &derived, std::uint32_t &id);
+    AcquireContext makeContext(double tS) const;
+    void setError(const std::string &error);
+
+    std::unique_ptr<Backend> m_backend;
+    bool m_fast;
+    FrameRing m_ring;
+    MotionDevices m_motion;
+    std::chrono::steady_clock::time_point m_epoch;
+
+    mutable std::mutex m_mutex;
+    std::condition_variable m_workCv;
+    RadarConfig m_config;
+    std::uint32_t m_configId = 1;
+    bool m_continuous = false;
+    std::uint64_t m_nextSeq = 1;
+    std::uint64_t m_maxTicket = 0;
+    Pose m_pose;
+    std::string m_lastError;
+    std::atomic<bool> m_running{false};
+    bool m_acqDone = false; // guarded by m_bufferMutex
+
+    // Two raw buffers handed between the threads (the thesis' degenerated round buffer).
+    std::mutex m_bufferMutex;
+    std::condition_variable m_bufferCv;
+    std::deque<std::unique_ptr<Capture>> m_free;
+    std::deque<std::unique_ptr<Capture>> m_filled;
+
+    std::function<void()> m_listener;
+    std::atomic<std::uint64_t> m_acquired{0};
+    std::thread m_acqThread;
+    std::thread m_procThread;
+};
+
+} // namespace radar::server

@@ -1,0 +1,74 @@
+#pragma once
+// What the server needs from a radar front end: identity, one acquisition for a configuration,
+// and optionally motion devices and simulation controls. The acquisition thread is the only
+// caller of configure() and acquire().
+
+#include "derivedparams.h"
+#include "frame.h"
+#include "radarconfig.h"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace radar::server {
+
+// Where the mount and its devices are when an acquisition starts.
+struct AcquireContext {
+    double tS = 0;          // seconds since the server started
+    double panDeg = 0;
+    double tiltDeg = 0;
+    double sweeperDeg = 0;
+    double stageM = 0;
+    Pose pose;              // POSE input (NaN when unknown)
+};
+
+class SimulationControl;
+
+class Backend {
+public:
+    virtual ~Backend() = default;
+    virtual std::string model() const = 0;   // *IDN? model field, e.g. "Lambda-SIM"
+    virtual std::string serial() const { return "0"; }
+    virtual bool open(std::string &error) = 0;
+    // Called at an acquisition boundary when the configuration changed (and before the first).
+    virtual bool configure(const RadarConfig &config, const DerivedParams &derived, std::string &error) = 0;
+    // One acquisition: a fresh modulation cycle, config.adc.samples decimated codes.
+    virtual bool acquire(const AcquireContext &context, std::vector<std::int16_t> &codes, std::string &error) = 0;
+    // Whether PTU, sweeper and stage exist (simulated ones move at finite speed).
+    virtual bool hasMotion() const { return false; }
+    // True when acquire() returns at once and the server must pace to the module's rate.
+    virtual bool needsPacing() const { return true; }
+    virtual SimulationControl *simulation() { return nullptr; }
+    // Sensor pose the backend itself knows (simulated drive), else nullopt.
+    virtual std::optional<Pose> drivenPose(double /*tS*/) const { return std::nullopt; }
+};
+
+// SIMulation:* commands (sim backend only). Thread-safe: called from the network thread while
+// the acquisition thread acquires.
+class SimulationControl {
+public:
+    virtual ~SimulationControl() = default;
+    virtual bool setSceneText(const std::string &json, std::string &error) = 0;
+    virtual std::string sceneName() const = 0;
+    virtual void setSensor(double x, double y, double z, double headingDeg) = 0;
+    virtual bool setSample(const std::optional<std::string> &material, std::string &error) = 0;
+    virtual bool setDrive(bool on, double nowS, std::string &error) = 0;
+    virtual bool drive() const = 0;
+    virtual void setSeed(std::uint64_t seed) = 0;
+};
+
+struct BackendOptions {
+    std::string kind = "sim";
+    std::string scenePath;
+    std::string recordingPath;
+    std::string spiDevice = "/dev/spidev1.0";
+    std::string sourceDir;   // where resources/scenes/default.json is looked for
+};
+
+// "sim", "fake", "spidev" (and "replay" when built); nullptr and a sentence otherwise.
+std::unique_ptr<Backend> makeBackend(const BackendOptions &options, std::string &error);
+
+} // namespace radar::server

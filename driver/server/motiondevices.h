@@ -1,0 +1,66 @@
+#pragma once
+// The simulated motion devices: pan-tilt unit, sweeper platform and linear stage. Each axis
+// moves towards its target at a finite speed, so a new position is reached some time after the
+// command and *OPC? has something to wait for. Positions are functions of time (seconds since
+// the server started); the class is thread-safe.
+
+#include <mutex>
+#include <optional>
+
+namespace radar::server {
+
+class MotionAxis {
+public:
+    MotionAxis(double speed, double min, double max) : m_speed(speed), m_min(min), m_max(max) {}
+    double position(double tS) const;
+    void moveTo(double target, double tS);
+    void place(double position, double tS) { m_from = m_target = position; m_startS = m_finishS = tS; }
+    double target() const { return m_target; }
+    double finishTime() const { return m_finishS; }
+    double min() const { return m_min; }
+    double max() const { return m_max; }
+
+private:
+    double m_speed;
+    double m_min, m_max;
+    double m_from = 0, m_target = 0;
+    double m_startS = 0, m_finishS = 0;
+};
+
+struct MotionSnapshot {
+    double panDeg = 0, tiltDeg = 0, sweeperDeg = 0, stageM = 0;
+};
+
+class MotionDevices {
+public:
+    static constexpr double kPanTiltSpeedDegS = 60.0;
+    static constexpr double kSweeperSpeedDegS = 120.0;
+    static constexpr double kStageSpeedMS = 0.25;
+
+    MotionDevices();
+    enum class Axis { Pan, Tilt, Sweeper, Stage };
+    // Out-of-range targets are refused by the caller using limits().
+    void moveTo(Axis axis, double target, double tS);
+    double target(Axis axis) const;
+    void limits(Axis axis, double &min, double &max) const;
+    void startScan(double amplitudeDeg, double periodS, double tS);
+    void stopScan(double tS);
+    bool scanning() const;
+    MotionSnapshot snapshot(double tS) const;
+    // When every commanded move has finished (a running scan does not count).
+    double finishTime() const;
+    void reset(double tS);
+
+private:
+    MotionAxis &axis(Axis a);
+    const MotionAxis &axis(Axis a) const;
+
+    mutable std::mutex m_mutex;
+    MotionAxis m_pan, m_tilt, m_sweeper, m_stage;
+    struct Scan {
+        double amplitudeDeg, periodS, startS;
+    };
+    std::optional<Scan> m_scan;
+};
+
+} // namespace radar::server

@@ -1,0 +1,49 @@
+#pragma once
+// The radar server as a library: what lambda-radard runs and what the workbench embeds for its
+// built-in simulator. start() returns once the socket listens; everything runs on the server's
+// own threads (acquisition, processing, network) until stop() or destruction.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace radar::server {
+
+struct ServerOptions {
+    std::string host = "127.0.0.1";
+    uint16_t port = 5025;          // 0 picks a free port; port() tells which
+    std::string backend = "sim";   // sim | spidev | replay | fake (a tone generator, for tests)
+    std::string scenePath;         // sim: scene file; empty = resources/scenes/default.json or built-in
+    std::string tokenFile;         // non-empty: connections must SYSTem:AUTHenticate first
+    std::string recordingPath;     // replay backend
+    bool fast = false;             // acquire as fast as possible instead of the module's pace
+    std::string spiDevice = "/dev/spidev1.0"; // spidev backend
+    std::size_t ringFrames = 2048;  // recent frames kept for FETCh
+    std::size_t maxClients = 64;
+    std::size_t clientQueueBytes = 16u << 20; // a client whose unsent output exceeds this is dropped
+    bool quiet = false;            // no log lines on stderr
+};
+
+class ServerCore;
+
+class RadarServer {
+public:
+    explicit RadarServer(ServerOptions options);
+    ~RadarServer();
+    RadarServer(const RadarServer &) = delete;
+    RadarServer &operator=(const RadarServer &) = delete;
+
+    // Opens the backend and the listening socket and starts the threads. False and a sentence
+    // in `error` when anything fails (nothing is left running then).
+    bool start(std::string &error);
+    uint16_t port() const;
+    std::string host() const;
+    void stop();
+    bool running() const;
+
+private:
+    ServerOptions m_options;
+    std::unique_ptr<ServerCore> m_core;
+};
+
+} // namespace radar::server

@@ -1,0 +1,419 @@
+#include "servercore.h"
+
+#include "radar/version.h"
+
+#include <arpa/inet.h>
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <fcntl.h>
+#include <fstream>
+#include <iostream>
+#include <netdb.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <sys/socket.h>
+#include <sys/uio.h>
+#include <unistd.h>
+
+#include <vector>
+
+namespace radar::server {
+
+namespace {
+
+std::string peerName(const sockaddr_storage &addr)
+{
+    char host[INET6_ADDRSTRLEN] = "?";
+    uint16_t port = 0;
+    if (addr.ss_family == AF_INET) {
+        auto *a = reinterpret_cast<const sockaddr_in *>(&addr);
+        inet_ntop(AF_INET, &a->sin_addr, host, sizeof host);
+        port = ntohs(a->sin_port);
+    } else if (addr.ss_family == AF_INET6) {
+        auto *a = reinterpret_cast<const sockaddr_in6 *>(&addr);
+        inet_ntop(AF_INET6, &a->sin6_addr, host, sizeof host);
+        port = ntohs(a->sin6_port);
+    }
+    return std::string(host) + ":" + std::to_string(port);
+}
+
+} // namespace
+
+ServerCore::ServerCore(const ServerOptions &options) : m_options(options) {}
+
+ServerCore::~ServerCore()
+{
+    stop();
+}
+
+void ServerCore::log(const std::string &line) const
+{
+    if (m_options.quiet)
+        return;
+    std::time_t t = std::time(nullptr);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+    std::cerr << "lambda-radard " << stamp << ": " << line << std::endl;
+}
+
+bool ServerCore::loadToken(std::string &error)
+{
+    if (m_options.tokenFile.empty())
+        return true;
+    std::ifstream in(m_options.tokenFile);
+    if (!in) {
+        error = "cannot read token file " + m_options.tokenFile;
+        return false;
+    }
+    std::string line;
+    std::getline(in, line);
+    auto first = line.find_first_not_of(" \t\r\n");
+    auto last = line.find_last_not_of(" \t\r\n");
+    if (first == std::string::npos) {
+        error = "token file " + m_options.tokenFile + " is empty; its first line must hold the token";
+        return false;
+    }
+    m_shared.token = line.substr(first, last - first + 1);
+    return true;
+}
+
+bool ServerCore::openListener(std::string &error)
+{
+    addrinfo hints{};
+    hints.ai_family = AF_UNSPEC;
+    hints.ai_socktype = SOCK_STREAM;
+    hints.ai_flags = AI_PASSIVE | AI_NUMERICSERV;
+    addrinfo *res = nullptr;
+    std::string port = std::to_string(m_options.port);
+    int rc = getaddrinfo(m_options.host.empty() ? nullptr : m_options.host.c_str(), port.c_str(), &hints, &res);
+    if (rc != 0) {
+        error = "cannot resolve listen address " + m_options.host + ": " + gai_strerror(rc);
+        return false;
+    }
+    std::string lastError = "no address";
+    for (addrinfo *ai = res; ai; ai = ai->ai_next) {
+        int fd = ::socket(ai->ai_family, ai->ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK, ai->ai_protocol);
+        if (fd < 0)
+            continue;
+        int one = 1;
+        setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
+        if (::bind(fd, ai->ai_addr, ai->ai_addrlen) == 0 && ::listen(fd, 64) == 0) {
+            sockaddr_storage bound{};
+            socklen_t len = sizeof bound;
+            getsockname(fd, reinterpret_cast<sockaddr *>(&bound), &len);
+            std::string name = peerName(bound);
+            m_port = static_cast<uint16_t>(std::stoi(name.substr(name.rfind(':') + 1)));
+            m_host = m_options.host;
+            m_listenFd = fd;
+            freeaddrinfo(res);
+            return true;
+        }
+        lastError = std::strerror(errno);
+        ::close(fd);
+    }
+    freeaddrinfo(res);
+    error = "cannot listen on " + m_options.host + ":" + port + ": " + lastError;
+    return false;
+}
+
+bool ServerCore::start(std::string &error)
+{
+    if (!loadToken(error))
+        return false;
+    BackendOptions bo;
+    bo.kind = m_options.backend;
+    bo.scenePath = m_options.scenePath;
+    bo.recordingPath = m_options.recordingPath;
+    bo.spiDevice = m_options.spiDevice;
+#ifdef RADAR_SOURCE_DIR_DEFAULT
+    bo.sourceDir = RADAR_SOURCE_DIR_DEFAULT;
+#endif
+    auto backend = makeBackend(bo, error);
+    if (!backend)
+        return false;
+    m_engine = std::make_unique<AcquisitionEngine>(std::move(backend), m_options.fast, m_options.ringFrames);
+    m_shared.engine = m_engine.get();
+    m_shared.identity = std::string(kProjectName) + "," + m_engine->backend().model() + "," + m_engine->backend().serial() + "," + kVersion;
+    m_shared.log = [this](const std::string &line) { log(line); };
+    m_handler = std::make_unique<CommandHandler>(m_shared);
+    if (!openListener(error))
+        return false;
+    m_wakeFd = eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+    if (m_wakeFd < 0) {
+        error = std::string("cannot create eventfd: ") + std::strerror(errno);
+        return false;
+    }
+    m_engine->setFrameListener([this] { wake(); });
+    if (!m_engine->start(error)) {
+        error = "backend " + m_options.backend + ": " + error;
+        return false;
+    }
+    m_running = true;
+    m_thread = std::thread([this] { loop(); });
+    return true;
+}
+
+void ServerCore::stop()
+{
+    m_stopRequested = true;
+    if (m_wakeFd >= 0) {
+        std::uint64_t one = 1;
+        [[maybe_unused]] auto n = ::write(m_wakeFd, &one, sizeof one);
+    }
+    if (m_thread.joinable())
+        m_thread.join();
+    if (m_engine) {
+        m_engine->setFrameListener({});
+        m_engine->stop();
+    }
+    for (auto &[id, conn] : m_connections)
+        ::close(conn->fd);
+    m_connections.clear();
+    if (m_listenFd >= 0)
+        ::close(m_listenFd);
+    if (m_wakeFd >= 0)
+        ::close(m_wakeFd);
+    m_listenFd = m_wakeFd = -1;
+    m_running = false;
+}
+
+void ServerCore::wake()
+{
+    if (m_wakePending.exchange(true))
+        return;
+    std::uint64_t one = 1;
+    [[maybe_unused]] auto n = ::write(m_wakeFd, &one, sizeof one);
+}
+
+int ServerCore::pollTimeoutMs() const
+{
+    double now = m_engine->nowS();
+    double next = now + 1.0;
+    for (const auto &[id, conn] : m_connections) {
+        if (conn->wait.kind != Wait::Kind::None)
+            next = std::min(next, conn->wait.deadlineS);
+    }
+    double ms = (next - now) * 1000.0;
+    return ms <= 0 ? 0 : static_cast<int>(ms) + 1;
+}
+
+void ServerCore::loop()
+{
+    std::vector<pollfd> fds;
+    std::vector<std::uint64_t> ids;
+    while (!m_stopRequested) {
+        fds.clear();
+        ids.clear();
+        fds.push_back({m_listenFd, POLLIN, 0});
+        fds.push_back({m_wakeFd, POLLIN, 0});
+        for (auto &[id, conn] : m_connections) {
+            short events = 0;
+            if (!conn->closing && !conn->eof && conn->input.size() - conn->inputPos < kInputHighWater && conn->outputBytes < kOutputHighWater)
+                events |= POLLIN;
+            if (!conn->output.empty())
+                events |= POLLOUT;
+            fds.push_back({conn->fd, events, 0});
+            ids.push_back(id);
+        }
+        int n = ::poll(fds.data(), fds.size(), pollTimeoutMs());
+        if (n < 0 && errno != EINTR) {
+            log(std::string("poll failed: ") + std::strerror(errno));
+            break;
+        }
+        if (fds[1].revents & POLLIN) {
+            std::uint64_t v;
+            [[maybe_unused]] auto r = ::read(m_wakeFd, &v, sizeof v);
+            m_wakePending = false;
+        }
+        if (fds[0].revents & POLLIN)
+            acceptClients();
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            auto it = m_connections.find(ids[i]);
+            if (it == m_connections.end())
+                continue;
+            Connection &conn = *it->second;
+            short re = fds[i + 2].revents;
+            if ((re & POLLERR) || ((re & POLLHUP) && conn.eof)) {
+                closeConnection(ids[i], "disconnected");
+                continue;
+            }
+            if (re & (POLLIN | POLLHUP))
+                readClient(conn);
+            if (m_connections.count(ids[i]) && !conn.output.empty())
+                flush(conn);
+        }
+        resumeWaits();
+        // Connections marked closing (dropped, or done after EOF) leave once their output went out.
+        std::vector<std::uint64_t> done;
+        for (auto &[id, conn] : m_connections) {
+            bool idle = conn->wait.kind == Wait::Kind::None && conn->unitIndex >= conn->units.size() && conn->inputPos >= conn->input.size();
+            if ((conn->closing || (conn->eof && idle)) && conn->output.empty())
+                done.push_back(id);
+        }
+        for (auto id : done)
+            closeConnection(id, "closed");
+    }
+}
+
+void ServerCore::acceptClients()
+{
+    while (true) {
+        sockaddr_storage addr{};
+        socklen_t len = sizeof addr;
+        int fd = ::accept4(m_listenFd, reinterpret_cast<sockaddr *>(&addr), &len, SOCK_NONBLOCK | SOCK_CLOEXEC);
+        if (fd < 0)
+            return;
+        if (m_connections.size() >= m_options.maxClients) {
+            static const char msg[] = "-200,\"Execution error; too many clients connected\"\n";
+            [[maybe_unused]] auto n = ::send(fd, msg, sizeof msg - 1, MSG_NOSIGNAL | MSG_DONTWAIT);
+            ::close(fd);
+            log("refused a client from " + peerName(addr) + ": " + std::to_string(m_options.maxClients) + " already connected");
+            continue;
+        }
+        int one = 1;
+        setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+        auto conn = std::make_unique<Connection>();
+        conn->fd = fd;
+        conn->id = m_nextId++;
+        conn->peer = peerName(addr);
+        log("client " + std::to_string(conn->id) + " connected from " + conn->peer);
+        m_connections.emplace(conn->id, std::move(conn));
+    }
+}
+
+void ServerCore::readClient(Connection &conn)
+{
+    char buf[65536];
+    ssize_t n = ::recv(conn.fd, buf, sizeof buf, MSG_DONTWAIT);
+    if (n == 0) {
+        // The peer finished sending (it may still read): answer what it sent, then close.
+        conn.eof = true;
+        pump(conn);
+        return;
+    }
+    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
+        closeConnection(conn.id, "connection error");
+        return;
+    }
+    if (n < 0)
+        return;
+    if (conn.inputPos > 0 && conn.inputPos == conn.input.size()) {
+        conn.input.clear();
+        conn.inputPos = 0;
+    }
+    conn.input.append(buf, static_cast<std::size_t>(n));
+    pump(conn);
+}
+
+void ServerCore::pump(Connection &conn)
+{
+    while (conn.wait.kind == Wait::Kind::None && !conn.closing) {
+        if (conn.unitIndex < conn.units.size()) {
+            protocol::ProgramUnit unit = std::move(conn.units[conn.unitIndex++]);
+            m_handler->execute(conn, unit);
+            continue;
+        }
+        if (conn.inputPos >= conn.input.size())
+            break;
+        std::size_t used = 0;
+        protocol::FramedMessage msg;
+        bool got = conn.framer.next(std::string_view(conn.input).substr(conn.inputPos), used, msg);
+        conn.inputPos += used;
+        if (!got)
+            break;
+        conn.path.clear(); // every program message starts at the root
+        conn.units.clear();
+        conn.unitIndex = 0;
+        if (msg.overrun)
+            conn.errors.push(protocol::code::InputBufferOverrun,
+                             "Input buffer overrun; program message longer than 64 KiB (4 MiB for SIMulation:SCENe) discarded");
+        else
+            conn.units = protocol::parseMessage(msg.text);
+    }
+    if (conn.inputPos > 0 && conn.inputPos >= conn.input.size() / 2) {
+        conn.input.erase(0, conn.inputPos);
+        conn.inputPos = 0;
+    }
+    if (conn.outputBytes > m_options.clientQueueBytes) {
+        log("client " + std::to_string(conn.id) + " dropped: " + std::to_string(conn.outputBytes) + " bytes of answers unread");
+        conn.output.clear();
+        conn.outputBytes = 0;
+        conn.closing = true;
+    }
+}
+
+void ServerCore::flush(Connection &conn)
+{
+    while (!conn.output.empty()) {
+        iovec iov[64];
+        int count = 0;
+        std::size_t offset = conn.outputOffset;
+        for (auto it = conn.output.begin(); it != conn.output.end() && count < 64; ++it, ++count) {
+            iov[count].iov_base = const_cast<char *>((*it)->data()) + offset;
+            iov[count].iov_len = (*it)->size() - offset;
+            offset = 0;
+        }
+        msghdr msg{};
+        msg.msg_iov = iov;
+        msg.msg_iovlen = static_cast<std::size_t>(count);
+        ssize_t n = ::sendmsg(conn.fd, &msg, MSG_NOSIGNAL | MSG_DONTWAIT);
+        if (n < 0) {
+            if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)
+                closeConnection(conn.id, "send failed");
+            return;
+        }
+        auto sent = static_cast<std::size_t>(n);
+        conn.outputBytes -= sent;
+        while (sent > 0) {
+            std::size_t left = conn.output.front()->size() - conn.outputOffset;
+            if (sent >= left) {
+                sent -= left;
+                conn.output.pop_front();
+                conn.outputOffset = 0;
+            } else {
+                conn.outputOffset += sent;
+                sent = 0;
+            }
+        }
+    }
+}
+
+void ServerCore::resumeWaits()
+{
+    double now = m_engine->nowS();
+    std::vector<std::uint64_t> ids;
+    for (auto &[id, conn] : m_connections)
+        ids.push_back(id);
+    for (auto id : ids) {
+        auto it = m_connections.find(id);
+        if (it == m_connections.end())
+            continue;
+        Connection &conn = *it->second;
+        if (conn.wait.kind == Wait::Kind::None && conn.inputPos >= conn.input.size() && conn.unitIndex >= conn.units.size())
+            continue;
+        if (conn.wait.kind != Wait::Kind::None && !m_handler->resume(conn, now))
+            continue;
+        pump(conn);
+        if (m_connections.count(id) && !conn.output.empty())
+            flush(conn);
+    }
+}
+
+void ServerCore::closeConnection(std::uint64_t id, const char *why)
+{
+    auto it = m_connections.find(id);
+    if (it == m_connections.end())
+        return;
+    if (m_shared.lockHolder == id) {
+        m_shared.lockHolder = 0;
+        log("client " + std::to_string(id) + " released the lock by closing");
+    }
+    ::close(it->second->fd);
+    log("client " + std::to_string(id) + " " + why);
+    m_connections.erase(it);
+}
+
+} // namespace radar::server

@@ -1,0 +1,63 @@
+#pragma once
+// The network side of the server: one thread polling the listening socket, every connection
+// and a wake-up descriptor the processing thread signals when a frame arrives. Commands run
+// here in arrival order per connection; waits (FETCh, MEASure, *OPC?) park a connection
+// without blocking the others. Output is queued per connection and written without blocking,
+// so a slow client only ever fills its own queue.
+
+#include "acquisitionengine.h"
+#include "commandhandler.h"
+#include "connection.h"
+#include "radarserver.h"
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <thread>
+
+namespace radar::server {
+
+class ServerCore {
+public:
+    explicit ServerCore(const ServerOptions &options);
+    ~ServerCore();
+    bool start(std::string &error);
+    void stop();
+    uint16_t port() const { return m_port; }
+    std::string host() const { return m_host; }
+    bool running() const { return m_running; }
+
+    static constexpr std::size_t kInputHighWater = 1u << 20;  // stop reading a client with this much unparsed
+    static constexpr std::size_t kOutputHighWater = 1u << 20; // ... or this much unsent
+
+private:
+    bool openListener(std::string &error);
+    bool loadToken(std::string &error);
+    void loop();
+    void acceptClients();
+    void readClient(Connection &conn);
+    void pump(Connection &conn);
+    void flush(Connection &conn);
+    void closeConnection(std::uint64_t id, const char *why);
+    void resumeWaits();
+    int pollTimeoutMs() const;
+    void wake();
+    void log(const std::string &line) const;
+
+    ServerOptions m_options;
+    std::unique_ptr<AcquisitionEngine> m_engine;
+    ServerShared m_shared;
+    std::unique_ptr<CommandHandler> m_handler;
+    std::map<std::uint64_t, std::unique_ptr<Connection>> m_connections;
+    std::uint64_t m_nextId = 1;
+    int m_listenFd = -1;
+    int m_wakeFd = -1;
+    uint16_t m_port = 0;
+    std::string m_host;
+    std::atomic<bool> m_running{false};
+    std::atomic<bool> m_stopRequested{false};
+    std::atomic<bool> m_wakePending{false};
+    std::thread m_thread;
+};
+
+} // namespace radar::server

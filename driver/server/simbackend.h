@@ -1,0 +1,46 @@
+#pragma once
+// Backend "sim": the physical simulator (core/sim) with simulated pan-tilt unit, sweeper and
+// linear stage, and the SIMulation:* commands. When the simulator library is not part of the
+// build, it falls back to closed-form tones for the scene's reflectors.
+
+#include "backend.h"
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+namespace radar::server {
+
+class SimBackend : public Backend, public SimulationControl {
+public:
+    // scenePath empty: `defaultScenePath` if that file exists, else a built-in scene.
+    SimBackend(std::string scenePath, std::string defaultScenePath);
+    ~SimBackend() override;
+
+    std::string model() const override { return "Lambda-SIM"; }
+    std::string serial() const override { return "SIM0001"; }
+    bool open(std::string &error) override;
+    bool configure(const RadarConfig &config, const DerivedParams &derived, std::string &error) override;
+    bool acquire(const AcquireContext &context, std::vector<std::int16_t> &codes, std::string &error) override;
+    bool hasMotion() const override { return true; }
+    SimulationControl *simulation() override { return this; }
+    std::optional<Pose> drivenPose(double tS) const override;
+
+    bool setSceneText(const std::string &json, std::string &error) override;
+    std::string sceneName() const override;
+    void setSensor(double x, double y, double z, double headingDeg) override;
+    bool setSample(const std::optional<std::string> &material, std::string &error) override;
+    bool setDrive(bool on, double nowS, std::string &error) override;
+    bool drive() const override;
+    void setSeed(std::uint64_t seed) override;
+
+    struct Impl;
+
+private:
+    std::string m_scenePath;
+    std::string m_defaultScenePath;
+    mutable std::mutex m_mutex;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace radar::server
