@@ -44,14 +44,14 @@ std::uint64_t ReplaySource::frameCount() const
     return m_reader.frameCount();
 }
 
-double ReplaySource::recPosLocked(std::int64_t now) const
+std::int64_t ReplaySource::recPosLocked(std::int64_t now) const
 {
     if (m_paused)
         return m_pausedRec;
-    return m_anchorRec + static_cast<double>(now - m_anchorWall) * m_speed;
+    return m_anchorRec + static_cast<std::int64_t>(std::llround(static_cast<double>(now - m_anchorWall) * m_speed));
 }
 
-void ReplaySource::anchorLocked(std::int64_t wallNs, double recNs)
+void ReplaySource::anchorLocked(std::int64_t wallNs, std::int64_t recNs)
 {
     m_anchorWall = wallNs;
     m_anchorRec = recNs;
@@ -81,7 +81,7 @@ void ReplaySource::setAsFastAsPossible(bool on)
 {
     std::lock_guard lock(m_mutex);
     if (m_fast && !on && m_next) // resume real-time pacing from the next frame
-        anchorLocked(m_clock->nowNs(), static_cast<double>(m_next->tNs));
+        anchorLocked(m_clock->nowNs(), static_cast<std::int64_t>(m_next->tNs));
     m_fast = on;
 }
 
@@ -142,7 +142,7 @@ bool ReplaySource::seekLocked(std::uint64_t index)
     m_discontinuity = m_lastSeq.has_value();
     if (!fetchLocked())
         return false;
-    anchorLocked(m_clock->nowNs(), static_cast<double>(m_next->tNs));
+    anchorLocked(m_clock->nowNs(), static_cast<std::int64_t>(m_next->tNs));
     return true;
 }
 
@@ -216,7 +216,7 @@ bool ReplaySource::wrapLocked()
     m_index = 0;
     m_next = std::move(frame);
     anchorLocked(lastDue + static_cast<std::int64_t>(static_cast<double>(m_periodNs) / m_speed),
-                 static_cast<double>(m_next->tNs));
+                 static_cast<std::int64_t>(m_next->tNs));
     return true;
 }
 
@@ -224,8 +224,10 @@ std::int64_t ReplaySource::dueLocked() const
 {
     if (!m_next)
         return m_clock->nowNs();
-    const double ahead = static_cast<double>(m_next->tNs) - m_anchorRec;
-    return m_anchorWall + static_cast<std::int64_t>(std::ceil(ahead / m_speed));
+    const std::int64_t ahead = static_cast<std::int64_t>(m_next->tNs) - m_anchorRec;
+    if (m_speed == 1.0)
+        return m_anchorWall + ahead;
+    return m_anchorWall + static_cast<std::int64_t>(std::ceil(static_cast<double>(ahead) / m_speed));
 }
 
 std::optional<std::int64_t> ReplaySource::nsUntilNext()
@@ -267,7 +269,7 @@ bool ReplaySource::poll(Frame &frame)
     emitLocked(frame);
     ++m_index;
     if (fetchLocked() && m_fast)
-        anchorLocked(due, static_cast<double>(m_next->tNs));
+        anchorLocked(due, static_cast<std::int64_t>(m_next->tNs));
     return true;
 }
 

@@ -60,8 +60,8 @@ private:
     bool fetchLocked();          // makes m_next hold frame m_index (or marks the end)
     bool wrapLocked();           // loop back to the first frame
     std::int64_t dueLocked() const;
-    double recPosLocked(std::int64_t now) const;
-    void anchorLocked(std::int64_t wallNs, double recNs);
+    std::int64_t recPosLocked(std::int64_t now) const;
+    void anchorLocked(std::int64_t wallNs, std::int64_t recNs);
     bool seekLocked(std::uint64_t index);
     void emitLocked(Frame &frame);
 
@@ -75,8 +75,10 @@ private:
     double m_speed = 1.0;
     bool m_fast = false, m_loop = false, m_monotonic = false, m_paused = false, m_ended = false;
     std::int64_t m_anchorWall = 0;
-    double m_anchorRec = 0;       // recorded time (ns) that corresponds to m_anchorWall
-    double m_pausedRec = 0;
+    // Recorded time (ns) that corresponds to m_anchorWall. Integers: a double cannot hold ns
+    // since the epoch to better than 256 ns.
+    std::int64_t m_anchorRec = 0;
+    std::int64_t m_pausedRec = 0;
     std::uint64_t m_loops = 0;
     std::int64_t m_seqOffset = 0, m_timeOffset = 0;
     std::optional<std::uint64_t> m_lastSeq, m_lastT;  // last emitted (after offsets)

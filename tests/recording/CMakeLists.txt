@@ -1,5 +1,10 @@
 # recording_tests: the recorder, reader, replay source and exporters end to end.
 set(recording_test_sources
+  corrupt_test.cpp
+  crash_test.cpp
+  gaps_test.cpp
+  migration_test.cpp
+  replaysource_test.cpp
   roundtrip_test.cpp
 )
 radar_add_test_suite(recording_tests
