@@ -2,7 +2,7 @@
 add_subdirectory(protocol)
 add_subdirectory(server)
 add_subdirectory(syncclient)
-if(RADAR_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/client/radarclient.cpp)
+if(RADAR_BUILD_GUI)
   add_subdirectory(client)
 endif()
 # libFuzzer target for the command parser: only with clang (configure with CC=clang CXX=clang++).

@@ -1,0 +1,560 @@
+#include "radarclient.h"
+
+#include "configjson.h"
+#include "framecodec.h"
+#include "validation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <QPointer>
+#include <QRegularExpression>
+#include <QTcpSocket>
+#include <QTimer>
+
+#include <deque>
+
+namespace radar::client {
+
+namespace {
+
+// `<code>,"<message>"` as SYSTem:ERRor? answers it.
+bool parseErrorLine(const QByteArray &line, int &code, QString &message)
+{
+    static const QRegularExpression re(QStringLiteral("^(-?\\d+),\"(.*)\"$"));
+    auto m = re.match(QString::fromLatin1(line));
+    if (!m.hasMatch())
+        return false;
+    code = m.captured(1).toInt();
+    message = m.captured(2).replace(QStringLiteral("\"\""), QStringLiteral("\""));
+    return true;
+}
+
+bool isErrorQuery(const QString &scpi)
+{
+    static const QRegularExpression re(QStringLiteral("^\\s*:?SYST(EM)?:ERR(OR)?(:NEXT)?\\?\\s*$"), QRegularExpression::CaseInsensitiveOption);
+    return re.match(scpi).hasMatch();
+}
+
+QString quoted(const QString &s)
+{
+    QString q = s;
+    q.replace(QLatin1Char('"'), QStringLiteral("\"\""));
+    return QLatin1Char('"') + q + QLatin1Char('"');
+}
+
+} // namespace
+
+class RadarClientPrivate {
+public:
+    using Done = std::function<void(bool ok, const QByteArray &answer, int code, const QString &error)>;
+    struct Pending {
+        QString command;
+        bool query = false;
+        bool suffix = true;      // ";:SYST:ERR?" appended: one more answer follows
+        bool haveAnswer = false;
+        QByteArray answer;
+        Done done;
+    };
+
+    explicit RadarClientPrivate(RadarClient *q) : q(q), socket(new QTcpSocket(q)), connectTimer(new QTimer(q)), retryTimer(new QTimer(q))
+    {
+        connectTimer->setSingleShot(true);
+        retryTimer->setSingleShot(true);
+        QObject::connect(socket, &QTcpSocket::connected, q, [this] { onConnected(); });
+        QObject::connect(socket, &QTcpSocket::readyRead, q, [this] { onReadyRead(); });
+        QObject::connect(socket, &QTcpSocket::errorOccurred, q, [this](QAbstractSocket::SocketError e) { onSocketError(e); });
+        QObject::connect(socket, &QTcpSocket::disconnected, q, [this] { onDisconnected(); });
+        QObject::connect(connectTimer, &QTimer::timeout, q, [this] {
+            fail(RadarClient::State::Refused, QObject::tr("no answer from %1:%2 within %3 ms").arg(host).arg(port).arg(connectTimeoutMs), true);
+        });
+        QObject::connect(retryTimer, &QTimer::timeout, q, [this] { attempt(); });
+    }
+
+    RadarClient *q;
+    QTcpSocket *socket;
+    QTimer *connectTimer;
+    QTimer *retryTimer;
+    QString host;
+    quint16 port = 0;
+    QString token;
+    RadarClient::State state = RadarClient::State::Disconnected;
+    QString reason;
+    QString identity;
+    bool wanted = false;      // the user wants a connection (reconnect when lost)
+    bool everConnected = false;
+    int connectTimeoutMs = 3000;
+    int firstDelayMs = 500, maxDelayMs = 10000, delayMs = 500;
+    std::deque<Pending> pending;
+    QByteArray buffer;
+    std::vector<radar::Frame> batch;
+
+    bool streaming = false;
+    int depth = 8;
+    int fetchesOut = 0;
+    bool haveSeq = false;
+    quint64 lastSeq = 0;      // last frame delivered
+    quint64 nextAfter = 0;    // after_seq of the next fetch to send
+    quint64 received = 0, missed = 0;
+    radar::RadarConfig config;
+    bool lockHeld = false;
+
+    void setState(RadarClient::State s, const QString &why)
+    {
+        if (state == s && reason == why)
+            return;
+        state = s;
+        reason = why;
+        emit q->stateChanged(s, why);
+    }
+
+    void attempt()
+    {
+        if (!wanted)
+            return;
+        buffer.clear();
+        pending.clear();
+        if (state != RadarClient::State::Lost && state != RadarClient::State::Refused)
+            setState(RadarClient::State::Connecting, QObject::tr("connecting to %1:%2").arg(host).arg(port));
+        socket->abort();
+        socket->connectToHost(host, port);
+        connectTimer->start(connectTimeoutMs);
+    }
+
+    void scheduleRetry()
+    {
+        if (!wanted)
+            return;
+        retryTimer->start(delayMs);
+        delayMs = std::min(maxDelayMs, delayMs * 2);
+    }
+
+    // Ends the current attempt; retries unless the failure is one a retry cannot fix.
+    void fail(RadarClient::State s, const QString &why, bool retry)
+    {
+        connectTimer->stop();
+        failPending(why);
+        fetchesOut = 0;
+        if (lockHeld) {
+            lockHeld = false;
+            emit q->lockChanged(false);
+        }
+        socket->abort();
+        if (!retry)
+            wanted = false;
+        setState(s, why);
+        if (retry)
+            scheduleRetry();
+    }
+
+    void failPending(const QString &why)
+    {
+        auto list = std::move(pending);
+        pending.clear();
+        for (auto &p : list) {
+            if (p.done)
+                p.done(false, {}, -100, why);
+        }
+    }
+
+    void send(const QString &command, bool query, Done done)
+    {
+        Pending p;
+        p.command = command;
+        p.query = query;
+        p.suffix = !(query && isErrorQuery(command));
+        p.done = std::move(done);
+        QByteArray line = command.toLatin1();
+        if (p.suffix)
+            line += ";:SYST:ERR?";
+        line += '\n';
+        pending.push_back(std::move(p));
+        socket->write(line);
+    }
+
+    void onConnected()
+    {
+        connectTimer->start(connectTimeoutMs); // the *IDN? answer must come in time as well
+        send(QStringLiteral("*IDN?"), true, [this](bool ok, const QByteArray &answer, int, const QString &error) {
+            if (!ok)
+                return fail(RadarClient::State::Incompatible, QObject::tr("*IDN? failed: %1").arg(error), false);
+            QStringList fields = QString::fromLatin1(answer).split(QLatin1Char(','));
+            if (fields.size() != 4 || !fields[1].startsWith(QLatin1String("Lambda-")))
+                return fail(RadarClient::State::Incompatible,
+                            QObject::tr("%1:%2 is not a Lambda radar server (*IDN? answered \"%3\")").arg(host).arg(port).arg(QString::fromLatin1(answer.left(80))),
+                            false);
+            identity = QString::fromLatin1(answer);
+            if (token.isEmpty())
+                return ready();
+            send(QStringLiteral("SYST:AUTH ") + quoted(token), false, [this](bool ok2, const QByteArray &, int, const QString &err) {
+                if (!ok2)
+                    return fail(RadarClient::State::AuthFailed, QObject::tr("authentication failed: %1").arg(err), false);
+                ready();
+            });
+        });
+    }
+
+    void ready()
+    {
+        connectTimer->stop();
+        delayMs = firstDelayMs;
+        everConnected = true;
+        setState(RadarClient::State::Connected, QObject::tr("connected to %1").arg(identity));
+        q->requestConfig();
+        if (streaming)
+            startStreaming();
+    }
+
+    void onSocketError(QAbstractSocket::SocketError)
+    {
+        if (!wanted || state == RadarClient::State::AuthFailed || state == RadarClient::State::Incompatible)
+            return;
+        bool connected = state == RadarClient::State::Connected;
+        fail(connected || everConnected ? RadarClient::State::Lost : RadarClient::State::Refused,
+             connected ? QObject::tr("connection lost: %1").arg(socket->errorString())
+                       : QObject::tr("cannot connect to %1:%2: %3").arg(host).arg(port).arg(socket->errorString()),
+             true);
+    }
+
+    void onDisconnected()
+    {
+        if (wanted && state == RadarClient::State::Connected)
+            fail(RadarClient::State::Lost, QObject::tr("the server closed the connection"), true);
+    }
+
+    // One complete response (a line or a block) from the buffer; false when incomplete.
+    bool takeResponse(QByteArray &out)
+    {
+        if (buffer.isEmpty())
+            return false;
+        if (buffer[0] == '#') {
+            if (buffer.size() < 2)
+                return false;
+            int digits = buffer[1] - '0';
+            if (digits < 1 || digits > 9) {
+                fail(RadarClient::State::Lost, QObject::tr("malformed block from the server"), true);
+                return false;
+            }
+            if (buffer.size() < 2 + digits)
+                return false;
+            qint64 len = buffer.mid(2, digits).toLongLong();
+            qint64 total = 2 + digits + len + 1;
+            if (buffer.size() < total)
+                return false;
+            out = buffer.mid(2 + digits, len);
+            buffer.remove(0, total);
+            return true;
+        }
+        int lf = buffer.indexOf('\n');
+        if (lf < 0)
+            return false;
+        out = buffer.left(lf);
+        if (out.endsWith('\r'))
+            out.chop(1);
+        buffer.remove(0, lf + 1);
+        return true;
+    }
+
+    void onReadyRead()
+    {
+        buffer += socket->readAll();
+        QByteArray r;
+        while (!pending.empty() && takeResponse(r))
+            handleResponse(r);
+        if (!batch.empty()) {
+            std::vector<radar::Frame> frames;
+            frames.swap(batch);
+            emit q->framesArrived(frames);
+        }
+    }
+
+    void handleResponse(const QByteArray &r)
+    {
+        Pending &p = pending.front();
+        int code = 0;
+        QString message;
+        if (p.query && !p.haveAnswer) {
+            if (p.suffix && !r.startsWith("RLF1") && parseErrorLine(r, code, message) && code != 0)
+                return finish(false, {}, code, message);
+            p.answer = r;
+            p.haveAnswer = true;
+            if (!p.suffix)
+                return finish(true, p.answer, 0, {});
+            return;
+        }
+        if (!parseErrorLine(r, code, message))
+            return finish(false, {}, -100, QObject::tr("unexpected answer \"%1\"").arg(QString::fromLatin1(r.left(60))));
+        finish(code == 0, p.answer, code, message);
+    }
+
+    void finish(bool ok, const QByteArray &answer, int code, const QString &message)
+    {
+        Pending p = std::move(pending.front());
+        pending.pop_front();
+        if (p.done)
+            p.done(ok, answer, code, message);
+    }
+
+    // ---- streaming ----
+    void startStreaming()
+    {
+        if (state != RadarClient::State::Connected)
+            return;
+        send(QStringLiteral("INIT:CONT ON"), false, commandDone(QStringLiteral("INIT:CONT ON")));
+        fetchesOut = 0;
+        if (!haveSeq) {
+            sendFetch(true);
+        } else {
+            nextAfter = lastSeq;
+            topUp();
+        }
+    }
+
+    void topUp()
+    {
+        while (streaming && state == RadarClient::State::Connected && haveSeq && fetchesOut < depth)
+            sendFetch(false);
+    }
+
+    void sendFetch(bool newest)
+    {
+        ++fetchesOut;
+        QString cmd = newest ? QStringLiteral("FETC:IF?") : QStringLiteral("FETC:IF? %1").arg(nextAfter++);
+        send(cmd, true, [this, newest](bool ok, const QByteArray &answer, int code, const QString &error) {
+            --fetchesOut;
+            if (state != RadarClient::State::Connected)
+                return;
+            if (!ok) {
+                if (code != -230 && code != -100)
+                    emit q->commandFailed(QStringLiteral("FETC:IF?"), code, error);
+                if (streaming && code == -230)
+                    newest || !haveSeq ? sendFetch(true) : topUp();
+                return;
+            }
+            onFrame(answer, newest);
+            topUp();
+        });
+    }
+
+    void onFrame(const QByteArray &bytes, bool first)
+    {
+        radar::Frame frame;
+        std::string error;
+        std::span<const std::uint8_t> span(reinterpret_cast<const std::uint8_t *>(bytes.constData()), static_cast<std::size_t>(bytes.size()));
+        if (!radar::decodeFrame(span, frame, error)) {
+            emit q->commandFailed(QStringLiteral("FETC:IF?"), -100, QString::fromStdString("bad frame: " + error));
+            return;
+        }
+        if (haveSeq && frame.seq <= lastSeq) {
+            if (!first)
+                return; // a duplicate answer of a pipelined fetch after a gap
+            // The newest frame is older than ours: the server restarted and counts from 1 again.
+        } else if (haveSeq && frame.seq > lastSeq + 1 && !first) {
+            quint64 gapCount = frame.seq - lastSeq - 1;
+            missed += gapCount;
+            emit q->gap(gapCount);
+        }
+        haveSeq = true;
+        lastSeq = frame.seq;
+        if (nextAfter < lastSeq)
+            nextAfter = lastSeq;
+        ++received;
+        batch.push_back(std::move(frame));
+    }
+
+    Done commandDone(const QString &command)
+    {
+        QPointer<RadarClient> guard(q);
+        return [this, guard, command](bool ok, const QByteArray &, int code, const QString &error) {
+            if (guard && !ok && state == RadarClient::State::Connected)
+                emit q->commandFailed(command, code, error);
+        };
+    }
+};
+
+RadarClient::RadarClient(QObject *parent) : QObject(parent), d(std::make_unique<RadarClientPrivate>(this)) {}
+
+RadarClient::~RadarClient()
+{
+    d->wanted = false;
+    d->pending.clear();
+    d->socket->abort();
+}
+
+void RadarClient::connectToServer(const QString &host, quint16 port, const QString &token)
+{
+    d->retryTimer->stop();
+    d->host = host;
+    d->port = port;
+    d->token = token;
+    d->wanted = true;
+    d->everConnected = false;
+    d->haveSeq = false;
+    d->delayMs = d->firstDelayMs;
+    d->state = State::Disconnected;
+    d->attempt();
+}
+
+void RadarClient::disconnectFromServer()
+{
+    d->wanted = false;
+    d->retryTimer->stop();
+    d->connectTimer->stop();
+    d->failPending(tr("disconnected"));
+    d->socket->abort();
+    if (d->lockHeld) {
+        d->lockHeld = false;
+        emit lockChanged(false);
+    }
+    d->setState(State::Disconnected, tr("disconnected"));
+}
+
+RadarClient::State RadarClient::state() const { return d->state; }
+QString RadarClient::stateReason() const { return d->reason; }
+QString RadarClient::identity() const { return d->identity; }
+bool RadarClient::isStreaming() const { return d->streaming; }
+quint64 RadarClient::framesReceived() const { return d->received; }
+quint64 RadarClient::framesMissed() const { return d->missed; }
+void RadarClient::setConnectTimeoutMs(int ms) { d->connectTimeoutMs = std::max(100, ms); }
+void RadarClient::setPipelineDepth(int depth) { d->depth = std::clamp(depth, 1, 256); }
+
+void RadarClient::setReconnectDelaysMs(int firstMs, int maxMs)
+{
+    d->firstDelayMs = std::max(10, firstMs);
+    d->maxDelayMs = std::max(d->firstDelayMs, maxMs);
+    d->delayMs = d->firstDelayMs;
+}
+
+void RadarClient::setStreaming(bool on)
+{
+    if (d->streaming == on)
+        return;
+    d->streaming = on;
+    if (d->state != State::Connected)
+        return;
+    if (on)
+        d->startStreaming();
+    else
+        d->send(QStringLiteral("INIT:CONT OFF"), false, d->commandDone(QStringLiteral("INIT:CONT OFF")));
+}
+
+void RadarClient::applyConfig(const radar::RadarConfig &config)
+{
+    if (d->state != State::Connected) {
+        emit commandFailed(QStringLiteral("CONF"), -200, tr("not connected"));
+        return;
+    }
+    auto errors = radar::validate(config);
+    if (!errors.empty()) {
+        emit commandFailed(QStringLiteral("CONF"), errors.front().scpiCode, QString::fromStdString(radar::joinMessages(errors)));
+        return;
+    }
+    const radar::RadarConfig &old = d->config;
+    QStringList cmds;
+    auto num = [](double v) { return QString::number(v, 'g', 12); };
+    cmds << QStringLiteral("CONF:DDS:PATT %1").arg(config.dds.pattern == SweepPattern::Saw ? "SAW" : "TRI");
+    // Order the pairs whose limits depend on each other so every intermediate step is valid.
+    QString fst = QStringLiteral("CONF:DDS:FST %1").arg(config.dds.fstart);
+    QString bw = QStringLiteral("CONF:DDS:BWID %1").arg(num(config.dds.bandwidthHz));
+    QString ninc = QStringLiteral("CONF:DDS:NINC %1").arg(config.dds.nincr);
+    if (config.dds.bandwidthHz > old.dds.bandwidthHz)
+        cmds << fst << ninc << bw;
+    else
+        cmds << bw << ninc << fst;
+    cmds << QStringLiteral("CONF:DDS:SLOP %1").arg(config.dds.slope);
+    QString samp = QStringLiteral("CONF:ADC:SAMP %1").arg(config.adc.samples);
+    QString div = QStringLiteral("CONF:ADC:DIV %1").arg(config.adc.divider);
+    if (static_cast<long>(config.adc.samples) * old.adc.divider <= 16384)
+        cmds << samp << div;
+    else
+        cmds << div << samp;
+    static const char *windows[] = {"RECT", "HANN", "HAMM", "BLAC"};
+    static const char *modes[] = {"MAX", "THR", "CFAR"};
+    cmds << QStringLiteral("CONF:PROC:WIND %1").arg(windows[static_cast<int>(config.processing.window)]);
+    cmds << QStringLiteral("CONF:PROC:PADD %1").arg(config.processing.padding);
+    cmds << QStringLiteral("CONF:DET:MODE %1").arg(modes[static_cast<int>(config.detector.mode)]);
+    cmds << QStringLiteral("CONF:DET:THR %1").arg(num(config.detector.thresholdDb));
+    for (const QString &c : cmds)
+        sendCommand(c);
+    requestConfig();
+}
+
+void RadarClient::requestConfig()
+{
+    if (d->state != State::Connected)
+        return;
+    auto configJson = std::make_shared<QByteArray>();
+    d->send(QStringLiteral("CONF:ALL?"), true, [this, configJson](bool ok, const QByteArray &answer, int code, const QString &error) {
+        if (!ok)
+            return emit commandFailed(QStringLiteral("CONF:ALL?"), code, error);
+        *configJson = answer;
+    });
+    d->send(QStringLiteral("CONF:DER?"), true, [this, configJson](bool ok, const QByteArray &, int code, const QString &error) {
+        if (!ok)
+            return emit commandFailed(QStringLiteral("CONF:DER?"), code, error);
+        auto j = nlohmann::json::parse(configJson->toStdString(), nullptr, false);
+        if (j.is_discarded() || !j.is_object() || !j.contains("config_id"))
+            return emit commandFailed(QStringLiteral("CONF:ALL?"), -100, tr("the server's configuration is not a JSON object with config_id"));
+        quint32 id = j["config_id"].is_number_unsigned() ? j["config_id"].get<quint32>() : 0;
+        j.erase("config_id");
+        j.erase("step");
+        radar::RadarConfig cfg;
+        auto errors = radar::fromJson(j, radar::RadarConfig{}, cfg);
+        if (!errors.empty())
+            return emit commandFailed(QStringLiteral("CONF:ALL?"), -100, QString::fromStdString(radar::joinMessages(errors)));
+        d->config = cfg;
+        emit configReceived(cfg, id, radar::derive(cfg));
+    });
+}
+
+void RadarClient::requestLock()
+{
+    query(QStringLiteral("SYST:LOCK:REQ?"), [this](bool ok, const QByteArray &answer, const QString &error) {
+        bool held = ok && answer.trimmed() == "1";
+        if (ok && !held)
+            emit commandFailed(QStringLiteral("SYST:LOCK:REQ?"), -203, tr("another connection holds the lock"));
+        else if (!ok)
+            Q_UNUSED(error);
+        if (held != d->lockHeld) {
+            d->lockHeld = held;
+            emit lockChanged(held);
+        }
+    });
+}
+
+void RadarClient::releaseLock()
+{
+    sendCommand(QStringLiteral("SYST:LOCK:REL"));
+    if (d->lockHeld) {
+        d->lockHeld = false;
+        emit lockChanged(false);
+    }
+}
+
+void RadarClient::sendCommand(const QString &scpi)
+{
+    if (d->state != State::Connected) {
+        emit commandFailed(scpi, -200, tr("not connected"));
+        return;
+    }
+    d->send(scpi, false, d->commandDone(scpi));
+}
+
+void RadarClient::query(const QString &scpi, std::function<void(bool ok, const QByteArray &answer, const QString &error)> done)
+{
+    if (d->state != State::Connected) {
+        if (done)
+            done(false, {}, tr("not connected"));
+        return;
+    }
+    QPointer<RadarClient> guard(this);
+    d->send(scpi, true, [this, guard, scpi, done](bool ok, const QByteArray &answer, int code, const QString &error) {
+        if (!guard)
+            return;
+        if (!ok && d->state == State::Connected)
+            emit commandFailed(scpi, code, error);
+        if (done)
+            done(ok, answer, ok ? QString() : QStringLiteral("%1,\"%2\"").arg(code).arg(error));
+    });
+}
+
+} // namespace radar::client
