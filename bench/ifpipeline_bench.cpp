@@ -8,6 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
@@ -71,7 +73,53 @@ void BM_IfPipeline(benchmark::State &state)
     state.SetItemsProcessed(state.iterations());
 }
 
+struct ThreadCpuClock {
+    using duration = std::chrono::nanoseconds;
+    using time_point = std::chrono::time_point<ThreadCpuClock, duration>;
+    static time_point now()
+    {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return time_point(duration(static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec));
+    }
+};
+
+// The ratio itself, with the chain and the bare FFT timed in alternating batches so that the
+// machine's load drifts affect both alike: counter pipeline_over_fft is the figure to report.
+void BM_IfPipelineOverFft(benchmark::State &state)
+{
+    const int n = static_cast<int>(state.range(0));
+    radar::IfProcessor processor(configFor(n));
+    radar::Detector detector(processor);
+    radar::FftPlan plan(n);
+    radar::FftBuffer<float> in(static_cast<std::size_t>(n));
+    radar::FftBuffer<std::complex<float>> out(static_cast<std::size_t>(n / 2 + 1));
+    const std::vector<std::int16_t> codes = captureWithTargets(n);
+    // Thread CPU time, so that other processes on a busy 2-core box do not count.
+    using Clock = ThreadCpuClock;
+    Clock::duration pipeline{}, fft{};
+    constexpr int kBatch = 200;
+    for (auto _ : state) {
+        const auto t0 = Clock::now();
+        for (int b = 0; b < kBatch; ++b)
+            benchmark::DoNotOptimize(detector.detect(processor.process(codes)).size());
+        const auto t1 = Clock::now();
+        for (int b = 0; b < kBatch; ++b) {
+            for (int i = 0; i < n; ++i)
+                in[i] = codes[i];
+            plan.execute(in.data(), out.data());
+            benchmark::DoNotOptimize(out.data());
+        }
+        const auto t2 = Clock::now();
+        pipeline += t1 - t0;
+        fft += t2 - t1;
+    }
+    state.counters["pipeline_over_fft"] = std::chrono::duration<double>(pipeline).count() /
+                                          std::chrono::duration<double>(fft).count();
+}
+
 } // namespace
 
 BENCHMARK(BM_FftwExecute)->Arg(288)->Arg(2304);
 BENCHMARK(BM_IfPipeline)->Arg(288)->Arg(2304);
+BENCHMARK(BM_IfPipelineOverFft)->Arg(288)->Arg(2304);

@@ -8,6 +8,7 @@ add_library(radar_core STATIC
   fftplan.cpp
   framecodec.cpp
   ifprocessor.cpp
+  kernels.cpp
   radarconfig.cpp
   scpitoken.cpp
   sharpening.cpp

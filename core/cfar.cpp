@@ -1,6 +1,7 @@
 #include "cfar.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace radar {
@@ -96,50 +97,65 @@ void Cfar::caThresholds(const std::vector<float> &power, std::vector<float> &thr
     // Interior cells, whose windows [i-g-t, i-g) and [i+g+1, i+g+1+t) lie inside the spectrum,
     // read two entries of the box sums of length t; the box sums are built by doubling, in
     // passes that vectorise (a running sum would be one long dependency chain).
-    boxSums(p, size, t, m_box);
+    const float *box = boxSums(p, size, t);
     const int first = std::max(m_lo, g + t), last = std::min(m_hi, size - 1 - g - t);
-    const float *box = m_box.data();
     const float *factor = m_caFactor.data();
     float *out = threshold.data();
     for (int i = first; i <= last; ++i)
         out[i] = (box[i - g - t] + box[i + g + 1]) * factor[i];
-    // Cells near the ends have clipped windows: sum them directly.
-    auto clippedSum = [&](int a, int b) {
-        double sum = 0;
-        for (int j = std::max(0, a); j < std::min(size, b); ++j)
-            sum += p[j];
-        return sum;
+    // Cells near the ends have clipped windows: prefix sums over the two end regions only.
+    const auto clipped = [&](int from, int to) {
+        if (from > to)
+            return;
+        const int a = std::max(0, from - g - t), b = std::min(size, to + g + t + 1);
+        m_prefix.resize(static_cast<std::size_t>(b - a + 1));
+        m_prefix[0] = 0.0;
+        for (int j = a; j < b; ++j)
+            m_prefix[j - a + 1] = m_prefix[j - a] + p[j];
+        const auto window = [&](int x, int y) { // [x, y) clipped to the spectrum
+            x = std::clamp(x, a, b);
+            y = std::clamp(y, a, b);
+            return y > x ? m_prefix[y - a] - m_prefix[x - a] : 0.0;
+        };
+        for (int i = from; i <= to; ++i)
+            out[i] = static_cast<float>((window(i - g - t, i - g) + window(i + g + 1, i + g + 1 + t)) * factor[i]);
     };
-    for (int i = m_lo; i <= m_hi; ++i) {
-        if (i >= first && i <= last)
-            continue;
-        const double sum = clippedSum(i - g - t, i - g) + clippedSum(i + g + 1, i + g + 1 + t);
-        out[i] = static_cast<float>(sum * factor[i]);
-    }
+    clipped(m_lo, std::min(m_hi, first - 1));
+    clipped(std::max(m_lo, last + 1), m_hi);
 }
 
-void Cfar::boxSums(const float *p, int size, int length, std::vector<float> &out)
+const float *Cfar::boxSums(const float *p, int size, int length)
 {
-    // out[i] = p[i] + ... + p[i + length - 1] for i in [0, size - length].
+    // Returns b with b[i] = p[i] + ... + p[i + length - 1] for i in [0, size - length].
     const int n = size - length + 1;
-    out.assign(static_cast<std::size_t>(std::max(n, 0)), 0.0f);
     if (n <= 0 || length <= 0)
-        return;
+        return nullptr;
     m_level.assign(p, p + size); // sums of windows of `span` values
+    const auto doubleSpan = [&](int span) {
+        const int valid = size - 2 * span + 1;
+        for (int i = 0; i < valid; ++i)
+            m_level[i] += m_level[i + span];
+    };
+    if (std::has_single_bit(static_cast<unsigned>(length))) {
+        // The common case (8 training cells): the last doubling is the answer.
+        for (int span = 1; span < length; span *= 2)
+            doubleSpan(span);
+        return m_level.data();
+    }
+    m_box.assign(static_cast<std::size_t>(n), 0.0f);
     int span = 1, offset = 0;
     for (int bits = length; bits > 0; bits >>= 1) {
         if (bits & 1) {
             for (int i = 0; i < n; ++i)
-                out[i] += m_level[i + offset];
+                m_box[i] += m_level[i + offset];
             offset += span;
         }
         if (bits > 1) {
-            const int valid = size - 2 * span + 1;
-            for (int i = 0; i < valid; ++i)
-                m_level[i] += m_level[i + span];
+            doubleSpan(span);
             span *= 2;
         }
     }
+    return m_box.data();
 }
 
 void Cfar::osThresholds(const std::vector<float> &power, std::vector<float> &threshold)

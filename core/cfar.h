@@ -34,7 +34,7 @@ private:
     void prepare(int size, int lo, int hi);
     void caThresholds(const std::vector<float> &power, std::vector<float> &threshold);
     void osThresholds(const std::vector<float> &power, std::vector<float> &threshold);
-    void boxSums(const float *p, int size, int length, std::vector<float> &out);
+    const float *boxSums(const float *p, int size, int length);
     double alphaFor(int independentCells) const;
 
     DetectorConfig m_config;
@@ -46,6 +46,7 @@ private:
     std::vector<float> m_scratch;
     std::vector<float> m_box;
     std::vector<float> m_level;
+    std::vector<double> m_prefix;
 };
 
 } // namespace radar

@@ -1,6 +1,11 @@
 #include "detector.h"
 
+#include "fastmath.h"
+#include "kernels.h"
+
 #include <algorithm>
+#include <bit>
+#include <cstring>
 #include <cmath>
 
 namespace radar {
@@ -37,34 +42,33 @@ Detector::Detector(const IfProcessor &processor)
     m_targets.reserve(static_cast<std::size_t>(processor.derived().binCount));
 }
 
-bool Detector::isLocalMax(const std::vector<float> &power, int i) const
-{
-    return power[i] > power[i - 1] && power[i] >= power[i + 1];
-}
-
 void Detector::findPeaks(const Spectrum &s, int lo, int hi)
 {
-    m_peaks.clear();
     const std::vector<float> &p = s.power;
-    switch (m_config.mode) {
-    case DetectorMode::Max: {
-        const auto best = std::max_element(p.begin() + lo, p.begin() + hi + 1);
-        m_peaks.push_back(static_cast<int>(best - p.begin()));
-        break;
+    m_peaks.clear();
+    if (m_config.mode == DetectorMode::Max) {
+        m_peaks.push_back(static_cast<int>(std::max_element(p.begin() + lo, p.begin() + hi + 1) - p.begin()));
+        return;
     }
-    case DetectorMode::Threshold:
-        for (int i = lo; i <= hi; ++i) {
-            if (s.db[i] > m_config.thresholdDb && isLocalMax(p, i))
-                m_peaks.push_back(i);
-        }
-        break;
-    case DetectorMode::Cfar:
+    // Candidates are marked branch-free (vectorised), then collected eight bins at a time:
+    // almost no bin is a peak, and a data-dependent branch per bin costs more than the test.
+    // Eight spare zero bytes let the collection read whole words past `hi`.
+    m_mask.resize(static_cast<std::size_t>(hi - lo + 1 + 8));
+    std::fill(m_mask.end() - 8, m_mask.end(), std::uint8_t{0});
+    if (m_config.mode == DetectorMode::Cfar) {
         m_cfar.thresholds(p, lo, hi, m_threshold);
-        for (int i = lo; i <= hi; ++i) {
-            if (p[i] > m_threshold[i] && isLocalMax(p, i))
-                m_peaks.push_back(i);
+        kernels::peakMask(p.data(), p.data(), m_threshold.data(), 0.0f, lo, hi, m_mask.data());
+    } else {
+        kernels::peakMask(p.data(), s.db.data(), nullptr, static_cast<float>(m_config.thresholdDb), lo, hi, m_mask.data());
+    }
+    for (std::size_t base = 0; base + 8 <= m_mask.size(); base += 8) {
+        std::uint64_t word;
+        std::memcpy(&word, m_mask.data() + base, sizeof word);
+        while (word) {
+            const int byte = std::countr_zero(word) / 8;
+            m_peaks.push_back(lo + static_cast<int>(base) + byte);
+            word &= ~(0xFFull << (8 * byte));
         }
-        break;
     }
 }
 
@@ -80,7 +84,7 @@ Target Detector::refine(const Spectrum &s, int k) const
     if (m_config.mode == DetectorMode::Cfar) {
         const double noise = m_cfar.noiseAt(m_threshold, k);
         if (noise > 0)
-            t.snrDb = s.db[k] - 10.0 * std::log10(noise);
+            t.snrDb = s.db[k] - fastPowerToDb(static_cast<float>(noise));
     }
     return t;
 }

@@ -7,6 +7,7 @@
 #include "subbinrefiner.h"
 #include "target.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace radar {
@@ -22,7 +23,6 @@ public:
 
 private:
     void findPeaks(const Spectrum &spectrum, int lo, int hi);
-    bool isLocalMax(const std::vector<float> &power, int i) const;
     Target refine(const Spectrum &spectrum, int k) const;
 
     DetectorConfig m_config;
@@ -31,6 +31,7 @@ private:
     double m_binM = 0;
     std::vector<int> m_peaks;
     std::vector<float> m_threshold;
+    std::vector<std::uint8_t> m_mask;
     std::vector<Target> m_targets;
 };
 

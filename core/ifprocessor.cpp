@@ -1,6 +1,6 @@
 #include "ifprocessor.h"
 
-#include "fastmath.h"
+#include "kernels.h"
 #include "physics.h"
 #include "window.h"
 
@@ -87,22 +87,14 @@ void IfProcessor::processWhole(std::span<const std::int16_t> codes)
 {
     // Conversion, DC removal and window in one pass straight from the ADC codes. A short
     // capture is zero-filled up to the configured length (the rest of the buffer already is).
-    std::int64_t sum = 0;
-    for (std::int16_t c : codes)
-        sum += c;
-    const float mean = codes.empty() ? 0.0f : static_cast<float>(sum) / static_cast<float>(codes.size());
-    float *time = m_time.data();
-    const float *w = m_window.data();
     const std::size_t n = codes.size();
-    for (std::size_t i = 0; i < n; ++i)
-        time[i] = (static_cast<float>(codes[i]) - mean) * w[i];
+    const std::int64_t sum = kernels::sum(codes.data(), n);
+    const float mean = n ? static_cast<float>(sum) / static_cast<float>(n) : 0.0f;
+    float *time = m_time.data();
+    kernels::removeDcAndWindow(codes.data(), n, mean, m_window.data(), time);
     std::fill(time + n, time + m_windowLength, 0.0f);
     m_plan.execute(time, m_freq.data());
-    const std::complex<float> *x = m_freq.data();
-    float *power = m_spectrum.power.data();
-    const float scale = m_powerScale;
-    for (std::size_t k = 0; k < m_spectrum.power.size(); ++k)
-        power[k] = (x[k].real() * x[k].real() + x[k].imag() * x[k].imag()) * scale;
+    kernels::power(m_freq.data(), m_spectrum.power.size(), m_powerScale, m_spectrum.power.data());
     finishDb(m_spectrum);
 }
 
@@ -168,11 +160,7 @@ void IfProcessor::accumulatePower(std::vector<float> &power)
 
 void IfProcessor::finishDb(Spectrum &s)
 {
-    float *db = s.db.data();
-    const float *p = s.power.data();
-    const std::size_t bins = s.db.size();
-    for (std::size_t k = 0; k < bins; ++k)
-        db[k] = fastPowerToDb(p[k]);
+    kernels::powerToDb(s.power.data(), s.db.size(), s.db.data());
 }
 
 std::vector<double> IfProcessor::rangeAxis() const

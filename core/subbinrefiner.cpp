@@ -53,10 +53,13 @@ SubBinRefiner::SubBinRefiner(WindowKind window, int windowLength, int fftLength,
 double SubBinRefiner::rawComplex(std::complex<double> a, std::complex<double> b, std::complex<double> c)
 {
     // Jacobsen: delta = Re[(X[k-1] - X[k+1]) / (2 X[k] - X[k-1] - X[k+1])].
-    const std::complex<double> den = 2.0 * b - a - c;
-    if (std::norm(den) == 0.0)
+    // Re(num / den) written out: std::complex division guards against overflow at a cost
+    // that dominates the refinement, and these values are bounded.
+    const std::complex<double> num = a - c, den = 2.0 * b - a - c;
+    const double norm = std::norm(den);
+    if (norm == 0.0)
         return 0.0;
-    return ((a - c) / den).real();
+    return (num.real() * den.real() + num.imag() * den.imag()) / norm;
 }
 
 double SubBinRefiner::rawPower(double a, double b, double c)

@@ -296,6 +296,30 @@ std::optional<std::uint64_t> RecordingReader::indexOfSeq(std::uint64_t seq) { re
 
 std::optional<std::uint64_t> RecordingReader::indexAtTime(std::uint64_t tNs) { return firstIndexWhere(m_timeIndex, tNs); }
 
+bool RecordingReader::shapes(std::vector<Shape> &out, std::string &error)
+{
+    out.clear();
+    SqliteStatement s(m_db.handle(), "SELECT kind, count, config_id, count(*) FROM frames GROUP BY kind, count, "
+                                     "config_id ORDER BY kind, count, config_id");
+    int rc = s.ok() ? SQLITE_OK : SQLITE_ERROR;
+    while (s.ok() && (rc = s.step()) == SQLITE_ROW) {
+        const std::int64_t kind = s.columnInt(0);
+        if (kind != 0 && kind != 1) {
+            error = corrupt("frames of unknown kind " + std::to_string(kind));
+            return false;
+        }
+        const auto fk = static_cast<FrameKind>(kind);
+        const auto count = static_cast<std::uint32_t>(s.columnInt(1));
+        if (out.empty() || out.back().kind != fk || out.back().count != count)
+            out.push_back({fk, count, 0, {}});
+        out.back().frames += static_cast<std::uint64_t>(s.columnInt(3));
+        out.back().configIds.push_back(static_cast<std::uint32_t>(s.columnInt(2)));
+    }
+    if (rc != SQLITE_DONE)
+        error = corrupt(s.ok() ? m_db.lastError() : s.prepareError());
+    return rc == SQLITE_DONE;
+}
+
 bool RecordingReader::gaps(std::vector<GapRecord> &out, std::string &error)
 {
     out.clear();

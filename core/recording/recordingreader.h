@@ -51,6 +51,16 @@ public:
     std::uint64_t firstTimeNs() const { return m_firstNs; }
     std::uint64_t lastTimeNs() const { return m_lastNs; }
 
+    // The distinct payload shapes with their frame counts, in (kind, count) order: what an
+    // exporter needs to size one array per shape before streaming the frames.
+    struct Shape {
+        FrameKind kind = FrameKind::If;
+        std::uint32_t count = 0;
+        std::uint64_t frames = 0;
+        std::vector<std::uint32_t> configIds;
+    };
+    bool shapes(std::vector<Shape> &out, std::string &error);
+
     FrameCursor cursor(std::uint64_t fromIndex = 0) const { return FrameCursor(m_db.handle(), fromIndex); }
 
     bool gaps(std::vector<GapRecord> &out, std::string &error);

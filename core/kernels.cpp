@@ -1,0 +1,52 @@
+#include "kernels.h"
+
+#include "fastmath.h"
+
+namespace radar::kernels {
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+#define RADAR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define RADAR_CLONES
+#endif
+
+RADAR_CLONES std::int64_t sum(const std::int16_t *codes, std::size_t n)
+{
+    std::int32_t total = 0; // 16384 codes of at most 2^15 fit in 32 bits
+    for (std::size_t i = 0; i < n; ++i)
+        total += codes[i];
+    return total;
+}
+
+RADAR_CLONES void removeDcAndWindow(const std::int16_t *codes, std::size_t n, float mean, const float *window, float *out)
+{
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = (static_cast<float>(codes[i]) - mean) * window[i];
+}
+
+RADAR_CLONES void power(const std::complex<float> *x, std::size_t n, float scale, float *out)
+{
+    const float *xf = reinterpret_cast<const float *>(x); // std::complex is two floats
+    for (std::size_t k = 0; k < n; ++k)
+        out[k] = (xf[2 * k] * xf[2 * k] + xf[2 * k + 1] * xf[2 * k + 1]) * scale;
+}
+
+RADAR_CLONES void powerToDb(const float *power, std::size_t n, float *out)
+{
+    for (std::size_t k = 0; k < n; ++k)
+        out[k] = fastPowerToDb(power[k]);
+}
+
+RADAR_CLONES void peakMask(const float *power, const float *level, const float *threshold, float thresholdScalar,
+                           int lo, int hi, std::uint8_t *mask)
+{
+    if (threshold) {
+        for (int i = lo; i <= hi; ++i)
+            mask[i - lo] = (level[i] > threshold[i]) & (power[i] > power[i - 1]) & (power[i] >= power[i + 1]);
+    } else {
+        for (int i = lo; i <= hi; ++i)
+            mask[i - lo] = (level[i] > thresholdScalar) & (power[i] > power[i - 1]) & (power[i] >= power[i + 1]);
+    }
+}
+
+} // namespace radar::kernels

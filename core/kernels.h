@@ -1,0 +1,27 @@
+#pragma once
+// The per-frame inner loops of the IF chain, as free functions so that each is compiled for
+// the baseline x86-64 and for AVX2, picked at load time (GCC target_clones): the chain must
+// cost little more than the FFT itself.
+
+#include <complex>
+#include <cstddef>
+#include <cstdint>
+
+namespace radar::kernels {
+
+// Sum of the codes (for the DC level).
+std::int64_t sum(const std::int16_t *codes, std::size_t n);
+// out[i] = (codes[i] - mean) * window[i]
+void removeDcAndWindow(const std::int16_t *codes, std::size_t n, float mean, const float *window, float *out);
+// out[k] = |x[k]|^2 * scale
+void power(const std::complex<float> *x, std::size_t n, float scale, float *out);
+// out[k] = 10 log10(power[k])
+void powerToDb(const float *power, std::size_t n, float *out);
+
+// mask[i - lo] = 1 where bin i is a local maximum of power (p[i] > p[i-1], p[i] >= p[i+1])
+// and level[i] > threshold[i] (or > thresholdScalar when threshold is null), else 0; for
+// i in [lo, hi], which must have neighbours.
+void peakMask(const float *power, const float *level, const float *threshold, float thresholdScalar, int lo, int hi,
+              std::uint8_t *mask);
+
+} // namespace radar::kernels
