@@ -149,13 +149,7 @@ void IfProcessor::transformSegment(const float *samples, int length)
 
 void IfProcessor::accumulatePower(std::vector<float> &power)
 {
-    const std::complex<float> *x = m_freq.data();
-    const float scale = m_powerScale;
-    const std::size_t bins = power.size();
-    for (std::size_t k = 0; k < bins; ++k) {
-        const float re = x[k].real(), im = x[k].imag();
-        power[k] += (re * re + im * im) * scale;
-    }
+    kernels::addPower(m_freq.data(), power.size(), m_powerScale, power.data());
 }
 
 void IfProcessor::finishDb(Spectrum &s)

@@ -31,6 +31,13 @@ RADAR_CLONES void power(const std::complex<float> *x, std::size_t n, float scale
         out[k] = (xf[2 * k] * xf[2 * k] + xf[2 * k + 1] * xf[2 * k + 1]) * scale;
 }
 
+RADAR_CLONES void addPower(const std::complex<float> *x, std::size_t n, float scale, float *out)
+{
+    const float *xf = reinterpret_cast<const float *>(x);
+    for (std::size_t k = 0; k < n; ++k)
+        out[k] += (xf[2 * k] * xf[2 * k] + xf[2 * k + 1] * xf[2 * k + 1]) * scale;
+}
+
 RADAR_CLONES void powerToDb(const float *power, std::size_t n, float *out)
 {
     for (std::size_t k = 0; k < n; ++k)

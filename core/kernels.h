@@ -15,6 +15,8 @@ std::int64_t sum(const std::int16_t *codes, std::size_t n);
 void removeDcAndWindow(const std::int16_t *codes, std::size_t n, float mean, const float *window, float *out);
 // out[k] = |x[k]|^2 * scale
 void power(const std::complex<float> *x, std::size_t n, float scale, float *out);
+// out[k] += |x[k]|^2 * scale
+void addPower(const std::complex<float> *x, std::size_t n, float scale, float *out);
 // out[k] = 10 log10(power[k])
 void powerToDb(const float *power, std::size_t n, float *out);
 

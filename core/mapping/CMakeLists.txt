@@ -1,6 +1,9 @@
 # radar_mapping: the occupancy-grid mapping engine (thesis chapter 5) and its baseline, map
 # output (ROS map_server YAML + PGM, colour PNG) and the map-quality evaluation. No Qt.
 find_package(ZLIB REQUIRED)
+# A static library's private dependencies reach its consumers' link lines, so the imported
+# target must be visible everywhere.
+set_target_properties(ZLIB::ZLIB PROPERTIES IMPORTED_GLOBAL TRUE)
 add_library(radar_mapping STATIC
   groundtruth.cpp
   idealprofile.cpp
