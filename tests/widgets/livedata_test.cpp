@@ -1,0 +1,75 @@
+#include "livedata.h"
+#include "testsignals.h"
+
+#include <QSignalSpy>
+
+#include <gtest/gtest.h>
+
+using namespace radar;
+using namespace radar::widgets;
+
+TEST(LiveData, AToneIsDetectedAtItsRangeWithTheFramesConfiguration)
+{
+    LiveData data;
+    RadarConfig config;
+    config.processing.padding = 4;
+    const DerivedParams d = derive(config);
+    data.setConfiguration(config, 7, d);
+    QSignalSpy changed(&data, &LiveData::configurationChanged);
+    data.pushFrames({test::toneFrame(config, 5.0, 1, 7)});
+    ASSERT_TRUE(data.hasData());
+    EXPECT_EQ(changed.count(), 1);
+    EXPECT_EQ(data.configId(), 7u);
+    EXPECT_EQ(static_cast<int>(data.spectrumDb().size()), d.binCount);
+    ASSERT_FALSE(data.targets().empty());
+    EXPECT_NEAR(data.targets().front().rangeM, 5.0, 0.5 * d.binM);
+    EXPECT_EQ(data.waterfall().rows(), 1);
+    EXPECT_EQ(data.waterfall().width(), d.binCount);
+}
+
+TEST(LiveData, SeqGapsAreCountedAndUnknownConfigurationsSkipped)
+{
+    LiveData data;
+    RadarConfig config;
+    data.setConfiguration(config, 1, derive(config));
+    data.pushFrames({test::toneFrame(config, 3.0, 10, 1), test::toneFrame(config, 3.0, 11, 1),
+                     test::toneFrame(config, 3.0, 15, 1)});
+    EXPECT_EQ(data.framesIngested(), 3u);
+    EXPECT_EQ(data.framesMissed(), 3u);
+    // A frame of another sample count and an unknown configuration cannot be processed.
+    RadarConfig other;
+    other.adc.samples = 144;
+    data.pushFrames({test::toneFrame(other, 3.0, 16, 99)});
+    EXPECT_EQ(data.framesSkipped(), 1u);
+    EXPECT_EQ(data.revision(), 3u);
+    data.resetCounters();
+    EXPECT_EQ(data.framesIngested(), 0u);
+    EXPECT_EQ(data.framesMissed(), 0u);
+}
+
+TEST(LiveData, PaddingChangeShowsAtOnceInTheSpectrumLength)
+{
+    LiveData data;
+    RadarConfig a, b;
+    b.processing.padding = 8;
+    data.setConfiguration(a, 1, derive(a));
+    data.pushFrames({test::toneFrame(a, 4.0, 1, 1)});
+    const auto before = data.spectrumDb().size();
+    data.setConfiguration(b, 2, derive(b));
+    data.pushFrames({test::toneFrame(b, 4.0, 2, 2)});
+    EXPECT_EQ(data.spectrumDb().size(), static_cast<std::size_t>(derive(b).binCount));
+    EXPECT_GT(data.spectrumDb().size(), before);
+    EXPECT_EQ(data.configRevision(), 2u);
+}
+
+TEST(LiveData, PausedWaterfallKeepsItsRowsButTracesGoOn)
+{
+    LiveData data;
+    RadarConfig config;
+    data.setConfiguration(config, 1, derive(config));
+    data.pushFrames({test::toneFrame(config, 4.0, 1, 1)});
+    data.setWaterfallPaused(true);
+    data.pushFrames({test::toneFrame(config, 4.0, 2, 1), test::toneFrame(config, 4.0, 3, 1)});
+    EXPECT_EQ(data.waterfall().rows(), 1);
+    EXPECT_EQ(data.traces().frames(), 3);
+}
