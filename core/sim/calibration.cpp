@@ -1,6 +1,7 @@
 #include "calibration.h"
 
 #include "geometry.h"
+#include "physics.h"
 #include "window.h"
 
 #include <cmath>
@@ -53,6 +54,12 @@ Echo referenceEcho(EchoKind kind, double rangeM, double amplitude, double phase)
 
 } // namespace
 
+std::pair<int, int> reflectorBins(const DerivedParams &d)
+{
+    const double half = kSpeedOfLight / (4.0 * d.bandwidthHz) + d.binM / 2.0;
+    return {d.binOfRange(kReflectorM - half), d.binOfRange(kReflectorM + half)};
+}
+
 MaterialFactors nominalFactors(const EchoModel &model)
 {
     MaterialFactors f;
@@ -67,14 +74,19 @@ MaterialFactors calibrateMaterials(const EchoModel &model, double sampleDistance
                                    const DerivedParams &d, const IfSynthesizer &synth)
 {
     MaterialFactors f = nominalFactors(model);
-    const int binReflector = d.binOfRange(kReflectorM), binSample = d.binOfRange(sampleDistanceM);
-    if (binSample >= binReflector || binReflector >= d.binCount - 1 || binSample < 1)
+    const auto [lowBin, highBin] = reflectorBins(d);
+    const int binSample = d.binOfRange(sampleDistanceM);
+    if (binSample >= lowBin || highBin >= d.binCount - 1 || binSample < 1)
         return f; // not the procedure's geometry in this configuration: nothing to calibrate on
     std::vector<double> reflector, sample;
     synth.synthesize({referenceEcho(EchoKind::Reflector, kReflectorM, EchoModel::pointAmplitude(kReferenceRcsDbsm, kReflectorM), 0.0)},
                      reflector);
     synth.synthesize({referenceEcho(EchoKind::Sample, sampleDistanceM, EchoModel::surfaceAmplitude(sampleDistanceM), kPi)}, sample);
     const std::vector<float> window = makeWindow(config.processing.window, config.adc.samples);
+    int binReflector = lowBin;
+    for (int k = lowBin; k <= highBin; ++k)
+        if (std::abs(dftBin(reflector, window, d.fftLength, k)) > std::abs(dftBin(reflector, window, d.fftLength, binReflector)))
+            binReflector = k;
     const Complex r0 = dftBin(reflector, window, d.fftLength, binReflector);
     const Complex leak = dftBin(reflector, window, d.fftLength, binSample);
     const Complex s5 = dftBin(sample, window, d.fftLength, binReflector);

@@ -1,0 +1,259 @@
+// Issue 3's acceptance criteria, each run through the core's chain (radar::SignalChain /
+// IfProcessor) the way the workbench and the thesis' procedures use the sensor.
+
+#include "physics.h"
+#include "simtestsupport.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace radar;
+using namespace radar::sim;
+
+namespace {
+
+// The sensor's half-power width from a scan of levels (dB) at 1 deg steps from -40 deg:
+// linear interpolation of the -3 dB crossings either side of the maximum.
+double halfPowerWidth(const std::vector<double> &levels, double startDeg, double stepDeg)
+{
+    const auto peak = std::max_element(levels.begin(), levels.end());
+    const double target = *peak - 10.0 * std::log10(2.0);
+    const auto i0 = static_cast<std::size_t>(peak - levels.begin());
+    double left = startDeg, right = startDeg + stepDeg * static_cast<double>(levels.size() - 1);
+    for (std::size_t i = i0; i > 0; --i)
+        if (levels[i - 1] < target) {
+            left = startDeg + stepDeg * (static_cast<double>(i - 1) + (target - levels[i - 1]) / (levels[i] - levels[i - 1]));
+            break;
+        }
+    for (std::size_t i = i0; i + 1 < levels.size(); ++i)
+        if (levels[i + 1] < target) {
+            right = startDeg + stepDeg * (static_cast<double>(i) + (levels[i] - target) / (levels[i] - levels[i + 1]));
+            break;
+        }
+    return right - left;
+}
+
+RadarConfig perRampConfig()
+{
+    RadarConfig c;
+    c.processing.ramps = RampProcessing::PerRamp;
+    c.processing.window = WindowKind::Hann;
+    c.processing.padding = 4;
+    return c;
+}
+
+} // namespace
+
+TEST(Acceptance, CornerReflectorRangeRmsBelow3cm)
+{
+    const RadarConfig config = perRampConfig();
+    SignalChain chain(config);
+    const DerivedParams d = chain.derived();
+    std::vector<std::int16_t> codes;
+    double sumSq = 0;
+    int n = 0;
+    for (double range = 1.0; range <= 20.0; range += 0.37) {
+        Scene s = test::emptyScene();
+        s.reflectors.push_back(test::reflectorAt(range, 0.0));
+        Simulator sim(s);
+        sim.acquire(config, d, 0.0, sim.initialState(), codes);
+        const auto result = chain.run(codes);
+        ASSERT_FALSE(result.targets->empty()) << range;
+        const double err = result.targets->front().rangeM - range;
+        EXPECT_LT(std::abs(err), 0.08) << "at " << range << " m";
+        sumSq += err * err;
+        ++n;
+    }
+    const double rms = std::sqrt(sumSq / n);
+    RecordProperty("range_rms_m", std::to_string(rms));
+    EXPECT_LT(rms, 0.03);
+}
+
+TEST(Acceptance, PanScanGivesConfiguredAzimuthWidth)
+{
+    const RadarConfig config;
+    const DerivedParams d = derive(config);
+    for (double width : {26.0, 15.0}) {
+        Scene s = test::emptyScene();
+        s.sensor.azimuthHpbwDeg = width;
+        s.reflectors.push_back(test::reflectorAt(4.0, 0.0));
+        Simulator sim(s);
+        std::vector<double> levels;
+        for (int pan = -40; pan <= 40; ++pan) {
+            SensorState st = sim.initialState();
+            st.panDeg = pan;
+            levels.push_back(test::meanLevelAt(sim, config, st, d.binOfRange(4.0), 3));
+        }
+        EXPECT_NEAR(halfPowerWidth(levels, -40.0, 1.0), width, 1.0) << width;
+        EXPECT_LT(levels.front(), *std::max_element(levels.begin(), levels.end()) - 15.0);
+    }
+}
+
+TEST(Acceptance, TiltScanShowsLambdaSidelobes)
+{
+    const RadarConfig config;
+    const DerivedParams d = derive(config);
+    Scene s = test::emptyScene();
+    s.reflectors.push_back(test::reflectorAt(4.0, 0.0));
+    Simulator sim(s);
+    std::vector<double> levels;
+    for (int tilt = -40; tilt <= 40; ++tilt) {
+        SensorState st = sim.initialState();
+        st.tiltDeg = tilt;
+        levels.push_back(test::meanLevelAt(sim, config, st, d.binOfRange(4.0), 3));
+    }
+    const double main = levels[40];
+    auto maxIn = [&](int fromDeg, int toDeg) {
+        double m = -400;
+        for (int t = fromDeg; t <= toDeg; ++t)
+            m = std::max(m, levels[static_cast<std::size_t>(t + 40)]);
+        return m;
+    };
+    auto minIn = [&](int fromDeg, int toDeg) {
+        double m = 400;
+        for (int t = fromDeg; t <= toDeg; ++t)
+            m = std::min(m, levels[static_cast<std::size_t>(t + 40)]);
+        return m;
+    };
+    EXPECT_DOUBLE_EQ(maxIn(-40, 40), maxIn(-3, 3)); // the main lobe is the strongest
+    for (int sign : {-1, 1}) {
+        const int a = sign < 0 ? -20 : 11, b = sign < 0 ? -11 : 20;   // first sidelobes
+        const int c = sign < 0 ? -31 : 21, e = sign < 0 ? -21 : 31;   // second sidelobes
+        EXPECT_NEAR(maxIn(a, b) - main, -1.0, 0.5) << sign;
+        EXPECT_NEAR(maxIn(c, e) - main, -4.5, 0.5) << sign;
+        // Nulls between the lobes, and nothing beyond the ~60 deg total height.
+        EXPECT_LT(minIn(sign < 0 ? -11 : 7, sign < 0 ? -7 : 11), main - 10.0);
+        EXPECT_LT(minIn(sign < 0 ? -22 : 18, sign < 0 ? -18 : 22), main - 10.0);
+        EXPECT_LT(maxIn(sign < 0 ? -40 : 34, sign < 0 ? -34 : 40), main - 15.0);
+    }
+}
+
+namespace {
+
+struct Procedure {
+    double transmittanceDb, reflectivityDb;
+};
+
+// Thesis 6.2.1: reflector at 5 m, sample across the beam at 3 m, 10 acquisitions averaged.
+Procedure materialsProcedure(const Scene &bench, const std::string &material)
+{
+    const RadarConfig config;
+    const DerivedParams d = derive(config);
+    Simulator sim(bench);
+    SensorState air = sim.initialState();
+    SensorState with = air;
+    with.sampleMaterial = material;
+    // The reflector level: the highest bin within half a ramp's range resolution (c / 4 BW)
+    // plus half a bin of 5 m; the sample level: the bin nearest the sample (docs/scene-format.md).
+    const double half = kSpeedOfLight / (4.0 * d.bandwidthHz) + d.binM / 2.0;
+    int reflectorBin = d.binOfRange(5.0 - half);
+    double reference = -400;
+    for (int k = d.binOfRange(5.0 - half); k <= d.binOfRange(5.0 + half); ++k) {
+        const double level = test::meanLevelAt(sim, config, air, k, 10);
+        if (level > reference) {
+            reference = level;
+            reflectorBin = k;
+        }
+    }
+    const double through = test::meanLevelAt(sim, config, with, reflectorBin, 10);
+    const double atSample = test::meanLevelAt(sim, config, with, d.binOfRange(bench.sampleDistanceM), 10);
+    return {through - reference, atSample - reference};
+}
+
+} // namespace
+
+TEST(Acceptance, MaterialsProcedureGivesBackTheTable)
+{
+    Scene bench;
+    std::string error;
+    ASSERT_TRUE(loadSceneFile(test::sharedScene("materials-bench.json"), bench, error)) << error;
+    bench.materials["painted-steel"] = Material{-9.0, -0.5, 20.0, -12.0};
+    for (const auto &[name, m] : bench.materials) {
+        const Procedure p = materialsProcedure(bench, name);
+        EXPECT_NEAR(p.transmittanceDb, m.transmittanceDb, 0.5) << name;
+        EXPECT_NEAR(p.reflectivityDb, m.reflectivityDb, 0.5) << name;
+    }
+}
+
+TEST(Acceptance, BrickWallFadesAtFortyDegrees)
+{
+    const RadarConfig config;
+    SignalChain chain(config);
+    Scene s = test::emptyScene();
+    s.walls.push_back({{3.0, -10.0}, {3.0, 10.0}, "brick", {0.0, 3.0}});
+    Simulator sim(s);
+    std::vector<std::int16_t> codes;
+    const SensorState normal = sim.initialState();
+    sim.acquire(config, chain.derived(), 0.0, normal, codes);
+    const auto result = chain.run(codes);
+    ASSERT_FALSE(result.targets->empty());
+    EXPECT_NEAR(result.targets->front().rangeM, 3.0, 0.25);
+    SensorState oblique = normal;
+    oblique.headingDeg = 40.0;
+    const double straight = test::peakLevel(sim, config, normal, 2.5, 5.0);
+    const double angled = test::peakLevel(sim, config, oblique, 2.5, 5.0);
+    EXPECT_LE(angled, straight - 10.0);
+}
+
+TEST(Acceptance, ReflectorSeenThroughGlassHiddenByBrick)
+{
+    const RadarConfig config;
+    SignalChain chain(config);
+    const DerivedParams d = chain.derived();
+    auto reflectorBehind = [&](const std::string &material, bool &detected) {
+        Scene s = test::emptyScene();
+        s.walls.push_back({{3.0, -5.0}, {3.0, 5.0}, material, {0.0, 3.0}});
+        s.reflectors.push_back(test::reflectorAt(7.0, 0.0));
+        Simulator sim(s);
+        std::vector<std::int16_t> codes;
+        sim.acquire(config, d, 0.0, sim.initialState(), codes);
+        const auto result = chain.run(codes);
+        detected = std::any_of(result.targets->begin(), result.targets->end(),
+                               [](const Target &t) { return std::abs(t.rangeM - 7.0) < 0.3; });
+        return test::meanLevelAt(sim, config, sim.initialState(), d.binOfRange(7.0), 10);
+    };
+    bool glassDetected = false, brickDetected = false;
+    const double glass = reflectorBehind("glass", glassDetected);
+    const double brick = reflectorBehind("brick", brickDetected);
+    EXPECT_TRUE(glassDetected);
+    EXPECT_LE(brick, glass - 5.0); // -8.3 dB against -2.7 dB
+    // 60 cm of brick: two faces crossed.
+    Scene s = test::emptyScene();
+    s.walls.push_back({{3.0, -5.0}, {3.0, 5.0}, "brick", {0.0, 3.0}});
+    s.walls.push_back({{3.6, -5.0}, {3.6, 5.0}, "brick", {0.0, 3.0}});
+    s.reflectors.push_back(test::reflectorAt(7.0, 0.0));
+    Simulator thick(s);
+    EXPECT_LE(test::meanLevelAt(thick, config, thick.initialState(), d.binOfRange(7.0), 10), glass - 10.0);
+}
+
+TEST(Acceptance, TriangleMoverRadialSpeed)
+{
+    RadarConfig config = perRampConfig();
+    config.dds.pattern = SweepPattern::Triangle;
+    config.adc.samples = 576; // 6 ramps: 3 up, 3 down
+    SignalChain chain(config);
+    const DerivedParams d = chain.derived();
+    Scene s = test::emptyScene();
+    Mover m;
+    m.path = {{12.0, 0.0}, {1.0, 0.0}};
+    m.speedMps = 1.5;
+    s.movers.push_back(m);
+    Simulator sim(s);
+    std::vector<std::int16_t> codes;
+    int checked = 0;
+    for (double t = 0.5; t < 6.0; t += 0.7) {
+        sim.acquire(config, d, t, sim.initialState(), codes);
+        const auto result = chain.run(codes);
+        ASSERT_FALSE(result.moving.empty()) << t;
+        const double trueRange = 12.0 - 1.5 * t;
+        const auto best = std::min_element(result.moving.begin(), result.moving.end(), [&](const auto &a, const auto &b) {
+            return std::abs(a.rangeM - trueRange) < std::abs(b.rangeM - trueRange);
+        });
+        EXPECT_NEAR(best->radialSpeedMps, 1.5, 0.2) << "at t = " << t;
+        EXPECT_NEAR(best->rangeM, trueRange, 0.15) << "at t = " << t;
+        ++checked;
+    }
+    EXPECT_GE(checked, 7);
+}
