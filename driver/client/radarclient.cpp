@@ -470,7 +470,7 @@ void RadarClient::applyConfig(const radar::RadarConfig &config)
     static const char *windows[] = {"RECT", "HANN", "HAMM", "BLAC"};
     static const char *modes[] = {"MAX", "THR", "CFAR"};
     cmds << QStringLiteral("CONF:PROC:WIND %1").arg(windows[static_cast<int>(config.processing.window)]);
-    cmds << QStringLiteral("CONF:PROC:PADD %1").arg(config.processing.padding);
+    cmds << QStringLiteral("CONF:PROC:PAD %1").arg(config.processing.padding);
     cmds << QStringLiteral("CONF:DET:MODE %1").arg(modes[static_cast<int>(config.detector.mode)]);
     cmds << QStringLiteral("CONF:DET:THR %1").arg(num(config.detector.thresholdDb));
     for (const QString &c : cmds)

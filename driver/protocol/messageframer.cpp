@@ -6,12 +6,6 @@
 
 namespace radar::protocol {
 
-namespace {
-// While discarding an overlong message, a block that declares more than this is taken for
-// garbage: the discard then ends at the next LF instead of trusting the length.
-constexpr std::size_t kMaxTrustedBlock = 8u * 1024 * 1024;
-}
-
 MessageFramer::MessageFramer(std::size_t maxMessage, std::size_t maxSceneMessage)
     : m_maxMessage(maxMessage), m_maxScene(maxSceneMessage)
 {
@@ -48,8 +42,9 @@ void MessageFramer::beginDiscard()
     m_discarding = true;
     m_message.clear();
     m_message.shrink_to_fit();
-    if (m_state == State::BlockData && m_blockLeft > kMaxTrustedBlock)
-        m_followBlocks = false;
+    // A block's length cannot be trusted once the message is known to be bad: the discard ends
+    // at the next LF, so a garbage '#9...' cannot swallow the commands that follow.
+    m_followBlocks = false;
 }
 
 void MessageFramer::step(char c)
@@ -84,8 +79,6 @@ void MessageFramer::step(char c)
             if (--m_digitsLeft == 0) {
                 m_blockLeft = m_blockLength;
                 m_state = m_blockLeft > 0 ? State::BlockData : State::Normal;
-                if (m_discarding && m_blockLeft > kMaxTrustedBlock)
-                    m_followBlocks = false;
             }
         } else {
             m_state = State::Normal;

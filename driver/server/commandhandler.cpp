@@ -323,7 +323,7 @@ void CommandHandler::addConfig()
                        return ScpiError{};
                    });
     addConfigField("CONFigure:PROCessing:PADding", [](const RadarConfig &c) { return std::to_string(c.processing.padding); },
-                   intSetter("CONF:PROC:PADD", [](const RadarConfig &) { return protocol::NumericLimits{L::paddingMin, L::paddingMax, 1}; },
+                   intSetter("CONF:PROC:PAD", [](const RadarConfig &) { return protocol::NumericLimits{L::paddingMin, L::paddingMax, 1}; },
                              [](RadarConfig &c, long long v) { c.processing.padding = static_cast<int>(v); }));
     addConfigField("CONFigure:DETector:MODE", [](const RadarConfig &c) { return shortForm(kModes[static_cast<int>(c.detector.mode)]); },
                    [](RadarConfig &c, const Parameter &p) {

@@ -5,6 +5,7 @@
 #include "scpitoken.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace radar::server {
 
@@ -45,7 +46,11 @@ ScpiError readNumbers(const ProgramUnit &unit, const std::vector<const char *> &
 
 std::string formatPoseValue(float v)
 {
-    return std::isnan(v) ? std::string("NAN") : protocol::formatNumber(static_cast<double>(v));
+    if (std::isnan(v))
+        return "NAN";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.7g", static_cast<double>(v)); // a float's precision, no noise digits
+    return buf;
 }
 
 } // namespace
@@ -265,7 +270,7 @@ void CommandHandler::addSimulation()
                 return e;
             if (auto e = protocol::expectCount(u, 0); e.failed())
                 return e;
-            c.sendLine("\"" + m_engine.backend().simulation()->sceneName() + "\"");
+            c.sendLine(m_engine.backend().simulation()->sceneName());
             return ScpiError{};
         }, [this](Connection &, const ProgramUnit &u) {
             if (auto e = needSimulation(); e.failed())

@@ -59,6 +59,27 @@ bool splitHostPort(const std::string &hostPort, std::string &host, std::uint16_t
     return true;
 }
 
+SyncClient::SyncClient(SyncClient &&other) noexcept
+    : m_fd(other.m_fd), m_timeoutMs(other.m_timeoutMs), m_buffer(std::move(other.m_buffer)), m_pos(other.m_pos)
+{
+    other.m_fd = -1;
+    other.m_pos = 0;
+}
+
+SyncClient &SyncClient::operator=(SyncClient &&other) noexcept
+{
+    if (this != &other) {
+        close();
+        m_fd = other.m_fd;
+        m_timeoutMs = other.m_timeoutMs;
+        m_buffer = std::move(other.m_buffer);
+        m_pos = other.m_pos;
+        other.m_fd = -1;
+        other.m_pos = 0;
+    }
+    return *this;
+}
+
 SyncClient::~SyncClient()
 {
     close();

@@ -17,6 +17,8 @@ public:
     ~SyncClient();
     SyncClient(const SyncClient &) = delete;
     SyncClient &operator=(const SyncClient &) = delete;
+    SyncClient(SyncClient &&other) noexcept;
+    SyncClient &operator=(SyncClient &&other) noexcept;
 
     // hostPort is "HOST:PORT". timeoutMs bounds the connection and each later answer
     // (a fetch may wait 2 s on the server: answers get at least 5 s).

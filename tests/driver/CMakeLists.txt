@@ -1,0 +1,19 @@
+# The driver's tests: protocol unit tests, server integration tests on loopback, fake-SPI
+# register tests, and (GUI builds) the Qt client against a real server.
+radar_add_test_suite(driver_tests
+  SOURCES protocoltests.cpp servertests.cpp stresstests.cpp spidevtests.cpp programtests.cpp testserver.cpp
+  LIBS radar_driver radar_syncclient radar_protocol radar_core nlohmann_json::nlohmann_json Threads::Threads)
+set_target_properties(driver_tests PROPERTIES AUTOMOC OFF)
+add_dependencies(driver_tests lambda-radard)
+
+if(TARGET radar_client)
+  radar_add_test_suite(driver_client_tests
+    SOURCES clienttests.cpp testserver.cpp
+    LIBS radar_client radar_driver radar_syncclient radar_core Qt6::Core Qt6::Network Qt6::Test)
+endif()
+
+# The parser fuzzer, run for a bounded time when the build has it (clang builds).
+if(TARGET scpi_fuzzer)
+  add_test(NAME driver_scpi_fuzzer COMMAND scpi_fuzzer -max_total_time=20 -rss_limit_mb=1024 -timeout=10)
+  set_tests_properties(driver_scpi_fuzzer PROPERTIES TIMEOUT 120)
+endif()
