@@ -7,6 +7,19 @@ set(recording_test_sources
   replaysource_test.cpp
   roundtrip_test.cpp
 )
+set(recording_test_libs radar_recording radar_core SQLite::SQLite3 nlohmann_json::nlohmann_json)
+# The exporters' tests join when app/export is part of the build.
+if(TARGET radar_exporters)
+  find_package(HDF5 REQUIRED COMPONENTS C)
+  list(APPEND recording_test_sources export_test.cpp)
+  list(APPEND recording_test_libs radar_exporters HDF5::HDF5)
+endif()
 radar_add_test_suite(recording_tests
   SOURCES ${recording_test_sources}
-  LIBS radar_recording radar_core SQLite::SQLite3 nlohmann_json::nlohmann_json)
+  LIBS ${recording_test_libs})
+# The command-line tests run the programs from build/bin.
+foreach(program radar-export radar-record)
+  if(TARGET ${program})
+    add_dependencies(recording_tests ${program})
+  endif()
+endforeach()
