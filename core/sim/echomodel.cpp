@@ -32,6 +32,9 @@ EchoModel::EchoModel(const Scene &scene)
     for (const auto &[name, m] : scene.materials) {
         m_names.push_back(name);
         m_materials.push_back(m);
+        // Two specular bounces (out and back) in multipath, each keeping 10^(reflectivity/10).
+        const double mirror = m.reflectivityDb >= kMirrorReflectivityDb ? std::min(1.0, std::pow(10.0, m.reflectivityDb / 10.0)) : 0.0;
+        m_responses.push_back({lobeK(m.visibilityDeg), std::pow(10.0, m.diffuseDb / 10.0), mirror});
     }
     for (std::size_t i = 0; i < scene.walls.size(); ++i) {
         const Wall &w = scene.walls[i];
@@ -115,7 +118,11 @@ void EchoModel::surfaceEcho(const std::vector<Surface> &surfaces, int index, con
                             std::vector<Echo> &out) const
 {
     const Surface &s = surfaces[static_cast<std::size_t>(index)];
-    const Material &m = m_materials[static_cast<std::size_t>(s.material)];
+    const Response &m = m_responses[static_cast<std::size_t>(s.material)];
+    // Both ends behind the antenna's plane: all of it is, and the shielded back sees nothing.
+    const Vec2 ahead(std::cos(pose.boresight), std::sin(pose.boresight));
+    if ((s.a - pose.p).dot(ahead) <= 0 && (s.b - pose.p).dot(ahead) <= 0)
+        return;
     const Vec2 dir = s.b - s.a;
     const Vec2 foot = s.a + dir * ((pose.p - s.a).dot(dir) / dir.dot(dir));
     const double dPerp = (foot - pose.p).norm();
@@ -127,8 +134,8 @@ void EchoModel::surfaceEcho(const std::vector<Surface> &surfaces, int index, con
     const double alphaB = wrapPi(std::atan2(s.b.y - pose.p.y, s.b.x - pose.p.x) - normal);
     const double lo = std::min(alphaA, alphaB), hi = std::max(alphaA, alphaB);
     const double footOffset = wrapPi(normal - pose.boresight); // boresight angle of the normal
-    const double kBeam = m_beam.azimuthCoefficient(), kSpec = lobeK(m.visibilityDeg);
-    const double floor = std::pow(10.0, m.diffuseDb / 10.0);
+    const double kBeam = m_beam.azimuthCoefficient(), kSpec = m.specularK;
+    const double floor = m.floor;
     auto response = [&](double alpha) {
         return m_beam.azimuthGain(footOffset + alpha) * (floor + (1.0 - floor) * std::exp(-kSpec * alpha * alpha));
     };
@@ -173,8 +180,8 @@ void EchoModel::multipathEchoes(const std::vector<Surface> &surfaces, const Pose
         const Vec2 target(ref.position[0], ref.position[1]);
         for (std::size_t i = 0; i < surfaces.size(); ++i) {
             const Surface &s = surfaces[i];
-            const Material &m = m_materials[static_cast<std::size_t>(s.material)];
-            if (m.reflectivityDb < kMirrorReflectivityDb || side(pose.p, s.a, s.b) * side(target, s.a, s.b) <= 0)
+            const double mirrorPower = m_responses[static_cast<std::size_t>(s.material)].mirrorPower;
+            if (mirrorPower <= 0 || side(pose.p, s.a, s.b) * side(target, s.a, s.b) <= 0)
                 continue;
             const Vec2 image = mirror(target, s.a, s.b);
             const auto u = crossing(pose.p, image, s.a, s.b);
@@ -184,20 +191,18 @@ void EchoModel::multipathEchoes(const std::vector<Surface> &surfaces, const Pose
             if (zBounce < s.bottom || zBounce > s.top)
                 continue;
             const Vec2 bounce = pose.p + (image - pose.p) * *u;
-            // Two specular bounces (out and back), each keeping 10^(reflectivity/10) of the power.
-            const double mirrorPower = std::min(1.0, std::pow(10.0, m.reflectivityDb / 10.0));
+            const std::size_t before = out.size();
             Echo e;
             e.kind = EchoKind::Multipath;
             e.source = static_cast<int>(r);
-            const double legs = transmission(surfaces, pose.p, pose.z, bounce, zBounce, static_cast<int>(i), f) *
-                                transmission(surfaces, bounce, zBounce, target, ref.position[2], static_cast<int>(i), f);
-            std::vector<Echo> one;
-            pointEcho({}, pose, image, ref.position[2], ref.rcsDbsm, f, e, one);
-            for (Echo &x : one) {
-                x.amplitude *= mirrorPower * legs;
-                if (x.amplitude >= kMinAmplitude)
-                    out.push_back(x);
-            }
+            pointEcho({}, pose, image, ref.position[2], ref.rcsDbsm, f, e, out);
+            if (out.size() == before)
+                continue;
+            Echo &x = out.back();
+            x.amplitude *= mirrorPower * transmission(surfaces, pose.p, pose.z, bounce, zBounce, static_cast<int>(i), f) *
+                           transmission(surfaces, bounce, zBounce, target, ref.position[2], static_cast<int>(i), f);
+            if (x.amplitude < kMinAmplitude)
+                out.pop_back();
         }
     }
 }

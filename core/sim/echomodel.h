@@ -77,7 +77,14 @@ private:
     void multipathEchoes(const std::vector<Surface> &surfaces, const Pose &pose, const MaterialFactors &f,
                          std::vector<Echo> &out) const;
 
+    struct Response {
+        double specularK = 0;   // exp(-k a^2) lobe of the incidence response
+        double floor = 0;       // diffuse floor, linear power
+        double mirrorPower = 0; // power kept per specular bounce (multipath), 0 = not a mirror
+    };
+
     std::vector<Material> m_materials;
+    std::vector<Response> m_responses;
     std::vector<std::string> m_names;
     std::vector<Surface> m_surfaces;
     std::vector<Reflector> m_reflectors;

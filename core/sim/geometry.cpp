@@ -8,20 +8,6 @@ double wrapPi(double a)
     return a <= -kPi ? a + 2.0 * kPi : a;
 }
 
-std::optional<double> crossing(Vec2 p, Vec2 q, Vec2 a, Vec2 b, double minFraction, double maxFraction)
-{
-    const Vec2 r = q - p, s = b - a;
-    const double denom = r.cross(s);
-    if (std::abs(denom) < 1e-15)
-        return std::nullopt; // parallel: a grazing path does not cross a surface
-    const Vec2 ap = a - p;
-    const double t = ap.cross(s) / denom;  // along p->q
-    const double u = ap.cross(r) / denom;  // along a->b
-    if (t < minFraction || t > maxFraction || u < 0.0 || u > 1.0)
-        return std::nullopt;
-    return t;
-}
-
 Vec2 mirror(Vec2 p, Vec2 a, Vec2 b)
 {
     const Vec2 d = b - a;

@@ -27,8 +27,22 @@ double wrapPi(double a);   // to (-pi, pi]
 
 // Where the segment p->q crosses the segment a->b: the fraction along p->q (0..1), if it does.
 // Touching at p itself (fraction below `minFraction`) does not count, so a path does not cross
-// the surface it starts or ends on.
-std::optional<double> crossing(Vec2 p, Vec2 q, Vec2 a, Vec2 b, double minFraction = 1e-9, double maxFraction = 1.0 - 1e-9);
+// the surface it starts or ends on. Inline and division-free until a crossing is certain: the
+// echo model runs it for every path and surface of every acquisition.
+inline std::optional<double> crossing(Vec2 p, Vec2 q, Vec2 a, Vec2 b, double minFraction = 1e-9,
+                                      double maxFraction = 1.0 - 1e-9)
+{
+    const Vec2 r = q - p, s = b - a;
+    double denom = r.cross(s);
+    const Vec2 ap = a - p;
+    double tNum = ap.cross(s), uNum = ap.cross(r);
+    if (denom < 0)
+        denom = -denom, tNum = -tNum, uNum = -uNum;
+    // Parallel (grazing) paths do not cross; otherwise 0 <= u <= 1 and t in range, scaled.
+    if (denom < 1e-15 || uNum < 0.0 || uNum > denom || tNum < minFraction * denom || tNum > maxFraction * denom)
+        return std::nullopt;
+    return tNum / denom;
+}
 
 // Mirror image of point p across the infinite line through a and b.
 Vec2 mirror(Vec2 p, Vec2 a, Vec2 b);

@@ -14,6 +14,7 @@ IfSynthesizer::IfSynthesizer(const RadarConfig &config, const DerivedParams &d)
       m_bandwidthHz(d.bandwidthHz), m_carrierHz(d.carrierHz)
 {
     const bool triangle = config.dds.pattern == SweepPattern::Triangle;
+    m_triangle = triangle;
     m_fade.assign(static_cast<std::size_t>(m_samples), 1.0);
     const int transition = std::max(1, d.transitionSamples);
     for (int n = 0; n < m_samples; ++n) {
@@ -35,36 +36,54 @@ IfSynthesizer::IfSynthesizer(const RadarConfig &config, const DerivedParams &d)
     }
 }
 
-void IfSynthesizer::addEcho(const Echo &e, std::vector<double> &out) const
+IfSynthesizer::Tone IfSynthesizer::tone(const Echo &e, double startS, bool rising) const
 {
     const double fD = 2.0 * e.radialSpeedMps * m_carrierHz / kSpeedOfLight;
-    std::complex<double> gain;
-    double lastF = 1e300;
-    for (const Ramp &r : m_ramps) {
-        const double range = e.rangeM - e.radialSpeedMps * r.startS;
-        const double tau = 2.0 * range / kSpeedOfLight;
-        const double f = r.rising ? m_slopeHzPerS * tau - fD : -m_slopeHzPerS * tau - fD;
-        const double phase = 2.0 * kPi * (r.rising ? m_startHz : m_startHz + m_bandwidthHz) * tau + e.phaseRad;
-        if (f != lastF) {
-            gain = m_receiver.response(f) * e.amplitude;
-            lastF = f;
-        }
-        const double w = 2.0 * kPi * f;
-        std::complex<double> z = gain * std::polar(1.0, std::fmod(phase + w * r.firstOffsetS, 2.0 * kPi));
-        const std::complex<double> step = std::polar(1.0, w / m_sampleRateHz);
-        double *o = out.data() + r.first;
-        for (int i = 0; i < r.count; ++i) {
-            o[i] += z.real();
-            z *= step;
-        }
-    }
+    const double tau = 2.0 * (e.rangeM - e.radialSpeedMps * startS) / kSpeedOfLight;
+    const double f = rising ? m_slopeHzPerS * tau - fD : -m_slopeHzPerS * tau - fD;
+    const double phase = 2.0 * kPi * (rising ? m_startHz : m_startHz + m_bandwidthHz) * tau + e.phaseRad;
+    Tone t;
+    t.w = 2.0 * kPi * f;
+    t.start = m_receiver.response(f) * e.amplitude * std::polar(1.0, std::fmod(phase, 2.0 * kPi));
+    t.c = std::cos(t.w / m_sampleRateHz);
+    t.s = std::sin(t.w / m_sampleRateHz);
+    return t;
 }
 
 void IfSynthesizer::synthesize(const std::vector<Echo> &echoes, std::vector<double> &out) const
 {
     out.assign(static_cast<std::size_t>(m_samples), 0.0);
-    for (const Echo &e : echoes)
-        addEcho(e, out);
+    // A static echo is the same tone on every ramp of a direction: its receiver response and
+    // rotation are computed once; a mover's tone is recomputed per ramp as its range changes.
+    std::vector<Tone> rising(echoes.size()), falling(echoes.size());
+    for (std::size_t j = 0; j < echoes.size(); ++j) {
+        rising[j] = tone(echoes[j], 0.0, true);
+        if (m_triangle)
+            falling[j] = tone(echoes[j], 0.0, false);
+    }
+    // Echoes in groups of four: four independent phasor recurrences per sample keep the FPU
+    // busy (one recurrence alone is a chain of dependent multiplies). Padding has amplitude 0.
+    constexpr std::size_t kGroup = 4;
+    for (const Ramp &r : m_ramps) {
+        double *o = out.data() + r.first;
+        for (std::size_t g = 0; g < echoes.size(); g += kGroup) {
+            double re[kGroup] = {}, im[kGroup] = {}, c[kGroup] = {1, 1, 1, 1}, sn[kGroup] = {};
+            for (std::size_t j = 0; j < kGroup && g + j < echoes.size(); ++j) {
+                const Echo &e = echoes[g + j];
+                const Tone t = e.radialSpeedMps != 0.0 ? tone(e, r.startS, r.rising) : (r.rising ? rising : falling)[g + j];
+                const std::complex<double> z = t.start * std::polar(1.0, t.w * r.firstOffsetS);
+                re[j] = z.real(), im[j] = z.imag(), c[j] = t.c, sn[j] = t.s;
+            }
+            for (int i = 0; i < r.count; ++i) {
+                o[i] += (re[0] + re[1]) + (re[2] + re[3]);
+                for (std::size_t j = 0; j < kGroup; ++j) {
+                    const double next = re[j] * c[j] - im[j] * sn[j];
+                    im[j] = re[j] * sn[j] + im[j] * c[j];
+                    re[j] = next;
+                }
+            }
+        }
+    }
     for (std::size_t n = 0; n < out.size(); ++n)
         out[n] *= m_fade[n];
 }

@@ -46,13 +46,19 @@ private:
         double firstOffsetS = 0; // first sample's time after the ramp start
         bool rising = true;
     };
-    void addEcho(const Echo &echo, std::vector<double> &out) const;
+    struct Tone {
+        std::complex<double> start; // at the ramp's start, after the receiver
+        double w = 0;               // angular frequency, rad/s
+        double c = 1, s = 0;        // rotation per output sample
+    };
+    Tone tone(const Echo &echo, double rampStartS, bool rising) const;
 
     Receiver m_receiver;
     std::vector<Ramp> m_ramps;
     std::vector<double> m_fade; // per sample: 1, or the transition's fade-in weight
     int m_samples = 0;
     int m_divider = 1;
+    bool m_triangle = false;
     double m_sampleRateHz = 0, m_slopeHzPerS = 0, m_startHz = 0, m_bandwidthHz = 0, m_carrierHz = 0;
 };
 
