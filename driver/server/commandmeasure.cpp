@@ -270,7 +270,12 @@ void CommandHandler::addSimulation()
                 return e;
             if (auto e = protocol::expectCount(u, 0); e.failed())
                 return e;
-            c.sendLine(m_engine.backend().simulation()->sceneName());
+            std::string name = m_engine.backend().simulation()->sceneName();
+            for (char &ch : name) {
+                if (static_cast<unsigned char>(ch) < 0x20)
+                    ch = '?'; // the answer is one line
+            }
+            c.sendLine(std::move(name));
             return ScpiError{};
         }, [this](Connection &, const ProgramUnit &u) {
             if (auto e = needSimulation(); e.failed())
