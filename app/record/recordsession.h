@@ -1,0 +1,55 @@
+#pragma once
+// The acquisition loop of radar-record: continuous acquisition on the server, FETCh after the
+// last seq received, every configuration recorded by its config_id, gaps counted from seq.
+// Kept out of main() so its stop conditions and failure messages stay readable.
+
+#include "recorder.h"
+#include "syncclient.h"
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace radar::record {
+
+struct RecordLimits {
+    std::uint64_t frames = 0;  // 0: no limit
+    double seconds = 0;        // 0: no limit
+    bool spectrum = false;     // FETC:SPEC? instead of FETC:IF?
+};
+
+class RecordSession {
+public:
+    RecordSession(client::SyncClient &client, recording::Recorder &recorder, const std::atomic<bool> &stop)
+        : m_client(client), m_recorder(recorder), m_stop(stop)
+    {
+    }
+    // Called about once a second and at the end with frames written, missed and elapsed seconds.
+    void setProgress(std::function<void(std::uint64_t, std::uint64_t, double)> progress) { m_progress = std::move(progress); }
+
+    // Runs until a limit is reached, `stop` turns true or something fails (then false, error()).
+    bool run(const RecordLimits &limits);
+    // Puts continuous acquisition back the way it was found.
+    void restoreAcquisition();
+    const std::string &error() const { return m_error; }
+
+private:
+    bool startAcquisition();
+    bool recordCurrentConfig();
+    bool fetchOne(const RecordLimits &limits, bool &gotFrame);
+    bool fail(const std::string &message);
+
+    client::SyncClient &m_client;
+    recording::Recorder &m_recorder;
+    const std::atomic<bool> &m_stop;
+    std::function<void(std::uint64_t, std::uint64_t, double)> m_progress;
+    std::string m_error;
+    bool m_wasContinuous = true;
+    bool m_haveSeq = false;
+    std::uint64_t m_lastSeq = 0;
+    int m_timeouts = 0;
+};
+
+} // namespace radar::record
