@@ -1,0 +1,36 @@
+# radar-workbench: the main window, docks and wiring (radar_workbench_lib, shared with the
+# tests) and the program with its translations.
+if(NOT TARGET radar_client OR NOT TARGET radar_driver)
+  message(STATUS "radar-workbench: waiting for radar_client and radar_driver (driver/)")
+  return()
+endif()
+
+add_library(radar_workbench_lib STATIC
+  aboutdialog.cpp
+  benchmark.cpp
+  mainwindow.cpp
+  mainwindowmenus.cpp
+  options.cpp
+  recording.cpp
+  session.cpp
+  statusindicators.cpp
+)
+target_include_directories(radar_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(radar_workbench_lib
+  PUBLIC radar_widgets radar_client radar_driver radar_recording Qt6::Widgets
+  PRIVATE PkgConfig::FFTW3F nlohmann_json::nlohmann_json)
+target_compile_definitions(radar_workbench_lib PRIVATE RADAR_WORKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+radar_set_warnings(radar_workbench_lib)
+
+add_executable(radar-workbench main.cpp)
+target_link_libraries(radar-workbench PRIVATE radar_workbench_lib)
+radar_set_warnings(radar-workbench)
+
+# English source strings; Czech complete. `cmake --build . --target radar-workbench_lupdate` is
+# not used: run `lupdate widgets app/workbench -ts translations/workbench_cs.ts` from the top.
+set(RADAR_TS_FILES ${PROJECT_SOURCE_DIR}/translations/workbench_cs.ts)
+qt6_add_lrelease(radar-workbench TS_FILES ${RADAR_TS_FILES} QM_FILES_OUTPUT_VARIABLE RADAR_QM_FILES)
+qt_add_resources(radar-workbench "workbench_translations" PREFIX "/i18n" BASE ${CMAKE_CURRENT_BINARY_DIR} FILES ${RADAR_QM_FILES})
+qt_add_resources(radar-workbench "workbench_resources" PREFIX "/" BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES ${PROJECT_SOURCE_DIR}/resources/icons/radar-workbench.svg)
+install(TARGETS radar-workbench RUNTIME DESTINATION bin)

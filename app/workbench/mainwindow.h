@@ -1,0 +1,83 @@
+#pragma once
+// The workbench's main window: range profile and waterfall in the middle, docks for the
+// connection, parameters, IF signal, devices and recording, a status bar, and a display timer
+// that repaints the plots at up to ~60 fps from the newest data.
+
+#include <QMainWindow>
+#include <QTimer>
+
+class QLabel;
+class QMenu;
+
+namespace radar::widgets {
+class ConnectionPanel;
+class DevicesPanel;
+class IfPlot;
+class ParameterPanel;
+class ProfileView;
+class RecordingPanel;
+class WaterfallView;
+} // namespace radar::widgets
+
+namespace radar::workbench {
+
+class Session;
+class StatusIndicators;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(Session *session, QWidget *parent = nullptr);
+    ~MainWindow() override;
+
+    widgets::ParameterPanel *parameters() const { return m_parameters; }
+    widgets::ProfileView *profile() const { return m_profile; }
+    widgets::WaterfallView *waterfallView() const { return m_waterfall; }
+    widgets::IfPlot *ifPlot() const { return m_ifPlot; }
+    StatusIndicators *status() const { return m_status; }
+    QString bannerText() const;
+
+    // Repaints per second of each plot are counted; the sum is the "paint" count.
+    std::uint64_t paintCount() const;
+    std::uint64_t profilePaints() const;
+    std::uint64_t waterfallPaints() const;
+    std::uint64_t ifPaints() const;
+
+    void restoreLayout();
+
+protected:
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void buildCentral();
+    void buildDocks();
+    void buildMenus();
+    void buildLanguageMenu(QMenu *menu);
+    void wireSession();
+    void wireRecording();
+    void displayTick();
+    void statusTick();
+    void connectionChanged();
+    void saveSettings();
+    void loadViewSettings();
+    void showAbout();
+    void showGuide();
+    QDockWidget *addDock(const QString &title, const QString &name, QWidget *content, Qt::DockWidgetArea area);
+
+    Session *m_session;
+    QLabel *m_banner = nullptr;
+    widgets::ProfileView *m_profile = nullptr;
+    widgets::WaterfallView *m_waterfall = nullptr;
+    widgets::IfPlot *m_ifPlot = nullptr;
+    widgets::ParameterPanel *m_parameters = nullptr;
+    widgets::ConnectionPanel *m_connectionPanel = nullptr;
+    widgets::DevicesPanel *m_devices = nullptr;
+    widgets::RecordingPanel *m_recordingPanel = nullptr;
+    StatusIndicators *m_status = nullptr;
+    QMenu *m_viewMenu = nullptr;
+    QTimer m_display;
+    QTimer m_statusTimer;
+    std::uint64_t m_paintedRevision = 0;
+};
+
+} // namespace radar::workbench

@@ -1,0 +1,151 @@
+// MainWindow's menus, shortcuts, settings and dialogs (split from mainwindow.cpp).
+#include "mainwindow.h"
+
+#include "aboutdialog.h"
+#include "session.h"
+
+#include "connectionpanel.h"
+#include "livedata.h"
+#include "profileview.h"
+#include "waterfallview.h"
+#include "waterfallwidget.h"
+#include "ifplot.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QDesktopServices>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QUrl>
+
+namespace radar::workbench {
+
+void MainWindow::buildMenus()
+{
+    QMenu *file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu *radar = menuBar()->addMenu(tr("&Radar"));
+    radar->addAction(tr("&Reconnect"), QKeySequence(Qt::CTRL | Qt::Key_K), this, [this] {
+        auto *m = m_session->connection();
+        m->connectTo(m->host(), m->port(), QString());
+    });
+    radar->addAction(tr("&Disconnect"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K), m_session->connection(),
+                     &widgets::ConnectionModel::disconnectFrom);
+    radar->addSeparator();
+    radar->addAction(tr("Request &lock"), QKeySequence(Qt::CTRL | Qt::Key_L), m_session->client(), &client::RadarClient::requestLock);
+    radar->addAction(tr("Re&lease lock"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_L), m_session->client(),
+                     &client::RadarClient::releaseLock);
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    QAction *pause = m_viewMenu->addAction(tr("&Pause waterfall"));
+    pause->setShortcut(QKeySequence(Qt::Key_P));
+    pause->setCheckable(true);
+    connect(pause, &QAction::toggled, m_waterfall, &widgets::WaterfallView::setPaused);
+    m_viewMenu->addAction(tr("Reset &holds"), QKeySequence(Qt::Key_H), this, [this] { m_session->data()->traces().resetHolds(); });
+    m_viewMenu->addAction(tr("Reset plot &views"), QKeySequence(Qt::CTRL | Qt::Key_0), this, [this] {
+        m_profile->plot()->resetView();
+        m_profile->plot()->replot();
+        m_ifPlot->resetView();
+        m_ifPlot->replot();
+        m_waterfall->waterfall()->resetView();
+    });
+    m_viewMenu->addSeparator();
+    for (QDockWidget *dock : findChildren<QDockWidget *>())
+        m_viewMenu->addAction(dock->toggleViewAction());
+    m_viewMenu->addSeparator();
+    buildLanguageMenu(m_viewMenu->addMenu(tr("&Language")));
+
+    QMenu *help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&User guide"), QKeySequence::HelpContents, this, &MainWindow::showGuide);
+    help->addAction(tr("&About"), this, &MainWindow::showAbout);
+}
+
+void MainWindow::buildLanguageMenu(QMenu *menu)
+{
+    auto *group = new QActionGroup(menu);
+    const QString current = QSettings().value(QStringLiteral("language")).toString();
+    const struct { const char *code; QString name; } languages[] = {{"en", QStringLiteral("English")},
+                                                                    {"cs", QStringLiteral("Čeština")}};
+    for (const auto &l : languages) {
+        QAction *a = menu->addAction(l.name);
+        a->setCheckable(true);
+        a->setChecked(current == QLatin1String(l.code));
+        group->addAction(a);
+        const QString code = QLatin1String(l.code);
+        connect(a, &QAction::triggered, this, [this, code] {
+            QSettings().setValue(QStringLiteral("language"), code);
+            statusBar()->showMessage(tr("The language changes at the next start of the workbench."), 8000);
+        });
+    }
+}
+
+void MainWindow::saveSettings()
+{
+    QSettings s;
+    s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("window/state"), saveState());
+    if (auto *splitter = findChild<QSplitter *>(QStringLiteral("plotSplitter")))
+        s.setValue(QStringLiteral("window/splitter"), splitter->saveState());
+    const widgets::ProfileDisplay d = m_profile->display();
+    s.setValue(QStringLiteral("profile/linear"), d.scale == widgets::LevelScale::Linear);
+    s.setValue(QStringLiteral("profile/average"), d.average);
+    s.setValue(QStringLiteral("profile/peak"), d.peakHold);
+    s.setValue(QStringLiteral("profile/min"), d.minHold);
+    s.setValue(QStringLiteral("profile/reference"), d.referenceDb);
+    s.setValue(QStringLiteral("profile/range"), d.dynamicRangeDb);
+    s.setValue(QStringLiteral("waterfall/history"), m_waterfall->history());
+    s.setValue(QStringLiteral("waterfall/colormap"), m_waterfall->colorMapIndex());
+}
+
+void MainWindow::loadViewSettings()
+{
+    QSettings s;
+    widgets::ProfileDisplay d;
+    d.scale = s.value(QStringLiteral("profile/linear"), false).toBool() ? widgets::LevelScale::Linear : widgets::LevelScale::Db;
+    d.average = s.value(QStringLiteral("profile/average"), true).toBool();
+    d.peakHold = s.value(QStringLiteral("profile/peak"), false).toBool();
+    d.minHold = s.value(QStringLiteral("profile/min"), false).toBool();
+    d.referenceDb = s.value(QStringLiteral("profile/reference"), 0.0).toDouble();
+    d.dynamicRangeDb = s.value(QStringLiteral("profile/range"), 100.0).toDouble();
+    m_profile->setDisplay(d);
+    m_waterfall->setHistory(s.value(QStringLiteral("waterfall/history"), 2000).toInt());
+    m_waterfall->setColorMap(s.value(QStringLiteral("waterfall/colormap"), 0).toInt());
+}
+
+void MainWindow::restoreLayout()
+{
+    QSettings s;
+    restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    if (auto *splitter = findChild<QSplitter *>(QStringLiteral("plotSplitter")))
+        splitter->restoreState(s.value(QStringLiteral("window/splitter")).toByteArray());
+}
+
+void MainWindow::showAbout()
+{
+    AboutDialog dialog(m_session->client()->identity(), this);
+    dialog.exec();
+}
+
+void MainWindow::showGuide()
+{
+    const QString app = QCoreApplication::applicationDirPath();
+    for (const QString &candidate : {app + "/../docs/user-guide.md", app + "/../../docs/user-guide.md",
+                                     QStringLiteral(RADAR_WORKBENCH_SOURCE_DIR "/docs/user-guide.md")}) {
+        if (QFileInfo(candidate).isReadable()) {
+            if (!QDesktopServices::openUrl(QUrl::fromLocalFile(QDir::cleanPath(candidate))))
+                QMessageBox::information(this, tr("User guide"), tr("The user guide is %1").arg(QDir::cleanPath(candidate)));
+            return;
+        }
+    }
+    QMessageBox::information(this, tr("User guide"), tr("The user guide (docs/user-guide.md) is not installed here."));
+}
+
+} // namespace radar::workbench

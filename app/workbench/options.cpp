@@ -1,0 +1,119 @@
+#include "options.h"
+
+#include "connectionmodel.h"
+
+#include "radar/version.h"
+
+#include <QCommandLineParser>
+#include <QFileInfo>
+
+namespace radar::workbench {
+namespace {
+bool parseSeconds(const QString &text, const char *option, double &out, QString &message)
+{
+    bool ok = false;
+    const double v = text.toDouble(&ok);
+    if (!ok || v <= 0 || v > 86400) {
+        message = QStringLiteral("--%1 \"%2\" is not allowed; give a number of seconds above 0 and up to 86400")
+                      .arg(QLatin1String(option), text);
+        return false;
+    }
+    out = v;
+    return true;
+}
+} // namespace
+
+ParseResult parseOptions(const QStringList &args, Options &out, QString &message)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral("FMCW radar workbench for the IGEP Radar Lambda. Without a source option "
+                                               "it starts the built-in simulated radar and shows live plots."));
+    const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")}, QStringLiteral("Show this help and exit."));
+    const QCommandLineOption version(QStringLiteral("version"), QStringLiteral("Show the version and exit."));
+    const QCommandLineOption connect(QStringLiteral("connect"), QStringLiteral("Connect to a radar server."), QStringLiteral("HOST:PORT"));
+    const QCommandLineOption sim(QStringLiteral("sim"), QStringLiteral("Built-in simulator with this scene."), QStringLiteral("SCENE.json"));
+    const QCommandLineOption replay(QStringLiteral("replay"), QStringLiteral("Open a recording instead of a live source."), QStringLiteral("FILE"));
+    const QCommandLineOption token(QStringLiteral("token"), QStringLiteral("Token for a server started with --token-file."), QStringLiteral("TOKEN"));
+    const QCommandLineOption lang(QStringLiteral("lang"), QStringLiteral("User-interface language: en or cs."), QStringLiteral("CODE"));
+    const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save a screenshot of the main window (with --quit-after)."), QStringLiteral("FILE.png"));
+    const QCommandLineOption quit(QStringLiteral("quit-after"), QStringLiteral("Quit after this many seconds."), QStringLiteral("SECONDS"));
+    const QCommandLineOption bench(QStringLiteral("benchmark"), QStringLiteral("Measure paint rate, ingest rate and CPU use with the simulator as fast as it can for this many seconds, print them and quit."), QStringLiteral("SECONDS"));
+    const QCommandLineOption fast(QStringLiteral("fast"), QStringLiteral("Run the built-in simulator as fast as it can instead of the module's pace."));
+    for (const auto &o : {help, version, connect, sim, replay, token, lang, shot, quit, bench, fast})
+        p.addOption(o);
+    // Qt's own options (-platform, -style) are taken by QApplication before we get here.
+    if (!p.parse(args)) {
+        QString text = p.errorText();
+        if (text.endsWith(QLatin1Char('.')))
+            text.chop(1);
+        message = text + QStringLiteral("; see --help");
+        return ParseResult::Error;
+    }
+    if (p.isSet(help)) {
+        message = p.helpText().replace(QStringLiteral("<executable_name>"), QStringLiteral("radar-workbench"));
+        return ParseResult::Help;
+    }
+    if (p.isSet(version)) {
+        message = QStringLiteral("radar-workbench %1\n").arg(QLatin1String(radar::kVersion));
+        return ParseResult::Version;
+    }
+    if (!p.positionalArguments().isEmpty()) {
+        message = QStringLiteral("unexpected argument \"%1\"; radar-workbench takes only options, see --help").arg(p.positionalArguments().first());
+        return ParseResult::Error;
+    }
+    const int sources = int(p.isSet(connect)) + int(p.isSet(sim)) + int(p.isSet(replay));
+    if (sources > 1) {
+        message = QStringLiteral("--connect, --sim and --replay exclude each other; give at most one");
+        return ParseResult::Error;
+    }
+    if (p.isSet(connect)) {
+        QString error;
+        if (!widgets::ConnectionModel::parseAddress(p.value(connect), out.host, out.port, error)) {
+            message = QStringLiteral("--connect: ") + error;
+            return ParseResult::Error;
+        }
+        out.source = Options::Source::Connect;
+    }
+    if (p.isSet(sim)) {
+        out.scenePath = p.value(sim);
+        if (!QFileInfo(out.scenePath).isReadable()) {
+            message = QStringLiteral("--sim: cannot read the scene file \"%1\"").arg(out.scenePath);
+            return ParseResult::Error;
+        }
+    }
+    if (p.isSet(replay)) {
+        out.replayPath = p.value(replay);
+        if (!QFileInfo(out.replayPath).isReadable()) {
+            message = QStringLiteral("--replay: cannot read the recording \"%1\"").arg(out.replayPath);
+            return ParseResult::Error;
+        }
+        out.source = Options::Source::Replay;
+    }
+    out.token = p.value(token);
+    if (p.isSet(lang)) {
+        out.language = p.value(lang).toLower();
+        if (out.language != QLatin1String("en") && out.language != QLatin1String("cs")) {
+            message = QStringLiteral("--lang \"%1\" is not available; use en or cs").arg(p.value(lang));
+            return ParseResult::Error;
+        }
+    }
+    if (p.isSet(quit) && !parseSeconds(p.value(quit), "quit-after", out.quitAfterS, message))
+        return ParseResult::Error;
+    if (p.isSet(bench) && !parseSeconds(p.value(bench), "benchmark", out.benchmarkS, message))
+        return ParseResult::Error;
+    if (p.isSet(shot)) {
+        out.screenshotPath = p.value(shot);
+        if (!out.screenshotPath.endsWith(QLatin1String(".png"), Qt::CaseInsensitive)) {
+            message = QStringLiteral("--screenshot \"%1\" must name a .png file").arg(out.screenshotPath);
+            return ParseResult::Error;
+        }
+        if (out.quitAfterS < 0) {
+            message = QStringLiteral("--screenshot needs --quit-after SECONDS: when to take it");
+            return ParseResult::Error;
+        }
+    }
+    out.fast = p.isSet(fast) || out.benchmarkS > 0;
+    return ParseResult::Run;
+}
+
+} // namespace radar::workbench

@@ -1,0 +1,182 @@
+#include "session.h"
+
+#include "recording.h"
+
+#include "radarserver.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+
+namespace radar::workbench {
+namespace {
+QString defaultScene()
+{
+    // The build tree and an installed tree both keep resources/ beside the program's folder.
+    const QString app = QCoreApplication::applicationDirPath();
+    for (const QString &candidate : {app + "/../resources/scenes/default.json", app + "/../../resources/scenes/default.json",
+                                     app + "/../share/radar-workbench/scenes/default.json",
+                                     QStringLiteral(RADAR_WORKBENCH_SOURCE_DIR "/resources/scenes/default.json")})
+        if (QFileInfo(candidate).isReadable())
+            return QDir::cleanPath(candidate);
+    return {}; // the server falls back to its built-in scene
+}
+} // namespace
+
+Session::Session(QObject *parent)
+    : QObject(parent)
+    , m_recording(std::make_unique<Recording>())
+{
+    m_client.setReconnectDelaysMs(1000, 8000);
+    m_connection.setRetryDelays(1000, 8000);
+    connect(&m_client, &client::RadarClient::stateChanged, this, &Session::onState);
+    connect(&m_client, &client::RadarClient::configReceived, this, &Session::onConfig);
+    connect(&m_client, &client::RadarClient::commandFailed, this, &Session::onFailed);
+    connect(&m_client, &client::RadarClient::framesArrived, this, &Session::onFrames);
+    connect(&m_connection, &widgets::ConnectionModel::connectRequested, this,
+            [this](const QString &host, quint16 port, const QString &token) {
+                using S = client::RadarClient::State;
+                // The client retries a lost or refused connection on the same schedule by
+                // itself; a second attempt on top would only abort its own.
+                const bool clientRetrying = m_client.state() == S::Lost || m_client.state() == S::Refused;
+                if (m_connection.attempts() > 1 && clientRetrying)
+                    return;
+                m_data.resetCounters();
+                m_client.connectToServer(host, port, token);
+            });
+    connect(&m_connection, &widgets::ConnectionModel::disconnectRequested, &m_client, &client::RadarClient::disconnectFromServer);
+}
+
+Session::~Session()
+{
+    stop();
+}
+
+bool Session::start(const Options &options, QString &error)
+{
+    QString host = options.host;
+    quint16 port = options.port;
+    if (options.source != Options::Source::Connect) {
+        server::ServerOptions so;
+        so.host = "127.0.0.1";
+        so.port = 0;
+        so.quiet = true;
+        so.fast = options.fast;
+        if (options.source == Options::Source::Replay) {
+            so.backend = "replay";
+            so.recordingPath = options.replayPath.toStdString();
+            m_source = tr("replay of %1").arg(QFileInfo(options.replayPath).fileName());
+        } else {
+            so.backend = "sim";
+            so.scenePath = (options.scenePath.isEmpty() ? defaultScene() : options.scenePath).toStdString();
+            m_source = so.scenePath.empty() ? tr("built-in simulator") : tr("built-in simulator, scene %1").arg(QFileInfo(QString::fromStdString(so.scenePath)).fileName());
+        }
+        m_server = std::make_unique<server::RadarServer>(so);
+        std::string why;
+        if (!m_server->start(why)) {
+            m_server.reset();
+            error = tr("The built-in radar server did not start: %1").arg(QString::fromStdString(why));
+            return false;
+        }
+        host = QStringLiteral("127.0.0.1");
+        port = m_server->port();
+    } else {
+        m_source = tr("radar server %1:%2").arg(host).arg(port);
+    }
+    // The client starts streaming (and asks for the configuration) as soon as it is connected.
+    m_client.setStreaming(true);
+    m_connection.connectTo(host, port, options.token);
+    return true;
+}
+
+void Session::stop()
+{
+    m_recording->stop();
+    m_connection.disconnectFrom();
+    if (m_server) {
+        m_server->stop();
+        m_server.reset();
+    }
+}
+
+widgets::LinkState Session::toLinkState(client::RadarClient::State state)
+{
+    using S = client::RadarClient::State;
+    using L = widgets::LinkState;
+    switch (state) {
+    case S::Disconnected: return L::Disconnected;
+    case S::Connecting: return L::Connecting;
+    case S::Connected: return L::Connected;
+    case S::Lost: return L::Lost;
+    case S::Refused: return L::Refused;
+    case S::AuthFailed: return L::AuthFailed;
+    case S::Incompatible: return L::Incompatible;
+    }
+    return L::Disconnected;
+}
+
+void Session::onState(client::RadarClient::State state, const QString &reason)
+{
+    m_connection.onLinkState(toLinkState(state), reason);
+    if (state != client::RadarClient::State::Connected && m_applyPending) {
+        m_applyPending = false;
+        emit applyFinished(false, tr("the connection ended before the radar answered"));
+    }
+}
+
+void Session::onConfig(const RadarConfig &config, quint32 configId, const DerivedParams &derived)
+{
+    m_data.setConfiguration(config, configId, derived);
+    m_recording->addConfig(config, configId, derived);
+    const bool changed = !m_serverConfig || *m_serverConfig != config || configId != m_serverConfigId;
+    m_serverConfig = config;
+    m_serverConfigId = configId;
+    if (m_applyPending) {
+        m_applyPending = false;
+        emit applyFinished(true, tr("the radar runs it as config_id %1").arg(configId));
+    }
+    if (changed)
+        emit serverConfigChanged(config, configId, derived);
+}
+
+void Session::onFailed(const QString &command, int code, const QString &text)
+{
+    const QString sentence = tr("%1 (error %2, command %3)").arg(text).arg(code).arg(command);
+    const QString upper = command.trimmed().toUpper();
+    if (m_applyPending && upper.startsWith(QLatin1String("CONF"))) {
+        m_applyPending = false;
+        emit applyFinished(false, sentence);
+        return;
+    }
+    if (upper.startsWith(QLatin1String("PTU")) || upper.startsWith(QLatin1String("SWE")) || upper.startsWith(QLatin1String("STAG"))) {
+        emit deviceCommandFinished(false, sentence);
+        return;
+    }
+    emit message(sentence);
+}
+
+void Session::onFrames(const std::vector<Frame> &frames)
+{
+    m_data.pushFrames(frames);
+    m_recording->write(frames);
+}
+
+void Session::apply(const RadarConfig &config)
+{
+    m_applyPending = true;
+    m_client.applyConfig(config);
+}
+
+void Session::sendDeviceCommand(const QString &scpi)
+{
+    m_client.sendCommand(scpi);
+    // The protocol answers commands only with errors: ask *OPC? so success is known too.
+    m_client.query(QStringLiteral("*OPC?"), [this, scpi](bool ok, const QByteArray &, const QString &error) {
+        if (ok)
+            emit deviceCommandFinished(true, tr("done: %1").arg(scpi));
+        else if (!error.isEmpty())
+            emit deviceCommandFinished(false, error);
+    });
+}
+
+} // namespace radar::workbench

@@ -1,0 +1,75 @@
+#pragma once
+// The workbench's data wiring, without any window: the embedded radar server (built-in
+// simulator or replay), the Qt client, the connection state machine and the live data the
+// plots read. Used by the main window, the benchmark mode and the end-to-end tests.
+
+#include "connectionmodel.h"
+#include "livedata.h"
+#include "options.h"
+
+#include "radarclient.h"
+
+#include <QObject>
+
+#include <memory>
+#include <optional>
+
+namespace radar::server {
+class RadarServer;
+}
+
+namespace radar::workbench {
+
+class Recording;
+
+class Session : public QObject {
+    Q_OBJECT
+public:
+    explicit Session(QObject *parent = nullptr);
+    ~Session() override;
+
+    // Starts the embedded server when the options ask for one, then connects. False and a
+    // sentence when the server cannot start (nothing left running then).
+    bool start(const Options &options, QString &error);
+    void stop();
+
+    widgets::LiveData *data() { return &m_data; }
+    widgets::ConnectionModel *connection() { return &m_connection; }
+    client::RadarClient *client() { return &m_client; }
+    Recording *recording() { return m_recording.get(); }
+    bool embedded() const { return static_cast<bool>(m_server); }
+    QString sourceDescription() const { return m_source; }
+
+    void apply(const RadarConfig &config);
+    void sendDeviceCommand(const QString &scpi);
+
+    // The newest configuration the server reported.
+    const std::optional<RadarConfig> &serverConfig() const { return m_serverConfig; }
+    quint32 serverConfigId() const { return m_serverConfigId; }
+
+    static widgets::LinkState toLinkState(client::RadarClient::State state);
+
+signals:
+    void serverConfigChanged(const RadarConfig &config, quint32 configId, const DerivedParams &derived);
+    void applyFinished(bool ok, const QString &message);
+    void deviceCommandFinished(bool ok, const QString &message);
+    void message(const QString &text);
+
+private:
+    void onState(client::RadarClient::State state, const QString &reason);
+    void onConfig(const RadarConfig &config, quint32 configId, const DerivedParams &derived);
+    void onFailed(const QString &command, int code, const QString &text);
+    void onFrames(const std::vector<Frame> &frames);
+
+    std::unique_ptr<server::RadarServer> m_server;
+    client::RadarClient m_client;
+    widgets::LiveData m_data;
+    widgets::ConnectionModel m_connection;
+    std::unique_ptr<Recording> m_recording;
+    std::optional<RadarConfig> m_serverConfig;
+    quint32 m_serverConfigId = 0;
+    bool m_applyPending = false;
+    QString m_source;
+};
+
+} // namespace radar::workbench

@@ -1,0 +1,11 @@
+if(TARGET radar_workbench_lib)
+  radar_add_test_suite(app_tests
+    SOURCES
+      qtenvironment.cpp
+      cli_test.cpp
+      endtoend_test.cpp
+      options_test.cpp
+    LIBS radar_workbench_lib Qt6::Test)
+  # The command-line tests run the program itself.
+  add_dependencies(app_tests radar-workbench)
+endif()
