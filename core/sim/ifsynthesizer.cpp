@@ -15,7 +15,15 @@ IfSynthesizer::IfSynthesizer(const RadarConfig &config, const DerivedParams &d)
 {
     const bool triangle = config.dds.pattern == SweepPattern::Triangle;
     m_triangle = triangle;
+    m_samples = std::max(0, m_samples);
     m_fade.assign(static_cast<std::size_t>(m_samples), 1.0);
+    // An unvalidated configuration (derive()'s precondition broken) must not crash: without a
+    // usable rate or sweep, produce silence.
+    if (!(m_sampleRateHz > 0) || !(d.sweepS > 0) || !std::isfinite(m_slopeHzPerS)) {
+        m_sampleRateHz = 1.0;
+        m_ramps.clear();
+        return;
+    }
     const int transition = std::max(1, d.transitionSamples);
     for (int n = 0; n < m_samples; ++n) {
         // Output sample n is the mean of raw samples n*D .. n*D+D-1, timed at the first.

@@ -207,3 +207,17 @@ TEST(Signal, TransitionFadesInAtEachRampStart)
         valid = std::max(valid, std::abs(static_cast<double>(codes[static_cast<std::size_t>(rampStart + i)])));
     EXPECT_LT(transition, 0.5 * valid);
 }
+
+TEST(Signal, BrokenConfigurationGivesSilenceNotACrash)
+{
+    RadarConfig config;
+    config.dds.nincr = 0; // fails validation: sweep of zero length
+    config.adc.samples = 64;
+    const DerivedParams d = derive(config);
+    Scene s = test::emptyScene();
+    s.reflectors.push_back(test::reflectorAt(3.0, 0.0));
+    Simulator sim(s);
+    std::vector<std::int16_t> codes;
+    sim.acquire(config, d, 0.0, sim.initialState(), codes);
+    EXPECT_EQ(codes.size(), 64u);
+}
