@@ -4,6 +4,8 @@
 //
 // The physical FMCW radar simulator: one acquisition = one fresh modulation cycle, as on the
 // real module. Deterministic: the same scene, seed and call sequence give the same samples.
+// Not thread-safe (it keeps per-configuration caches and scratch buffers): one per thread.
+// The model is described in docs/scene-format.md.
 
 #include "derivedparams.h"
 #include "echo.h"

@@ -71,6 +71,34 @@ TEST(Acceptance, CornerReflectorRangeRmsBelow3cm)
     EXPECT_LT(rms, 0.03);
 }
 
+TEST(Acceptance, WholeCaptureShowsTheThesisStripes)
+{
+    // Thesis 6.1.2: the thesis configuration processed whole (its way) with a maximum detector
+    // lands on the ramp-harmonic "stripes": errors of a fraction of a 0.6 m ramp resolution,
+    // 19 cm standard deviation on the hardware. The simulator's ramps restart their phase the
+    // same way, so it shows the same magnitude, not the per-ramp chain's millimetres.
+    RadarConfig config;
+    config.detector.mode = DetectorMode::Max;
+    SignalChain chain(config);
+    std::vector<std::int16_t> codes;
+    double sumSq = 0;
+    int n = 0;
+    for (double range = 1.0; range <= 8.0; range += 0.05) {
+        Scene s = test::emptyScene();
+        s.reflectors.push_back(test::reflectorAt(range, 0.0));
+        Simulator sim(s);
+        sim.acquire(config, chain.derived(), 0.0, sim.initialState(), codes);
+        const auto result = chain.run(codes);
+        ASSERT_FALSE(result.targets->empty()) << range;
+        const double err = result.targets->front().rangeM - range;
+        sumSq += err * err;
+        ++n;
+    }
+    const double rms = std::sqrt(sumSq / n);
+    EXPECT_GT(rms, 0.08);
+    EXPECT_LT(rms, 0.30);
+}
+
 TEST(Acceptance, PanScanGivesConfiguredAzimuthWidth)
 {
     const RadarConfig config;
