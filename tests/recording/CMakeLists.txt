@@ -14,11 +14,16 @@ if(TARGET radar_exporters)
   list(APPEND recording_test_sources export_test.cpp)
   list(APPEND recording_test_libs radar_exporters HDF5::HDF5)
 endif()
+# radar-record end to end needs the sync client (and runs lambda-radard when it is built).
+if(TARGET radar_syncclient)
+  list(APPEND recording_test_sources recordcli_test.cpp)
+  list(APPEND recording_test_libs radar_syncclient)
+endif()
 radar_add_test_suite(recording_tests
   SOURCES ${recording_test_sources}
   LIBS ${recording_test_libs})
 # The command-line tests run the programs from build/bin.
-foreach(program radar-export radar-record)
+foreach(program radar-export radar-record lambda-radard)
   if(TARGET ${program})
     add_dependencies(recording_tests ${program})
   endif()
