@@ -134,16 +134,15 @@ void EchoModel::surfaceEcho(const std::vector<Surface> &surfaces, int index, con
     const double alphaB = wrapPi(std::atan2(s.b.y - pose.p.y, s.b.x - pose.p.x) - normal);
     const double lo = std::min(alphaA, alphaB), hi = std::max(alphaA, alphaB);
     const double footOffset = wrapPi(normal - pose.boresight); // boresight angle of the normal
-    const double kBeam = m_beam.azimuthCoefficient(), kSpec = m.specularK;
-    const double floor = m.floor;
+    const double kSpec = m.specularK, floor = m.floor;
     auto response = [&](double alpha) {
         return m_beam.azimuthGain(footOffset + alpha) * (floor + (1.0 - floor) * std::exp(-kSpec * alpha * alpha));
     };
-    // The product of the two Gaussians peaks between the normal and the boresight; the floor
-    // term alone peaks on the boresight. Both clamped to the segment.
-    const double specular = std::clamp(-kBeam * footOffset / (kBeam + kSpec), lo, hi);
-    const double diffuse = std::clamp(-footOffset, lo, hi);
-    const double alpha = response(specular) >= response(diffuse) ? specular : diffuse;
+    // The surface answers from where the boresight meets it, at the material's response to the
+    // boresight's incidence angle: exactly what the thesis' 6.2.2 procedure (the sensor aimed
+    // at one spot from several angles) measures as visibility_deg and diffuse_db. When the
+    // boresight misses the segment, from its end nearest the boresight, through the beam's edge.
+    const double alpha = std::clamp(-footOffset, lo, hi);
     double g = response(alpha);
     const double horizontal = dPerp / std::cos(alpha);
     const Vec2 at = pose.p + Vec2(std::cos(normal + alpha), std::sin(normal + alpha)) * horizontal;

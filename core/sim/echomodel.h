@@ -5,13 +5,15 @@
 //  - Point targets (reflectors, movers): radar equation, amplitude K sqrt(rcs) sqrt(g) / R^2
 //    (R^-4 power), g the two-way beam gain in their direction.
 //  - Flat surfaces (walls, polygon edges, the SIMulation:SAMPle sample): the specular model.
-//    A surface's echo comes from the point of it that the sensor sees best: the product of the
-//    beam gain there and the material's incidence response, a specular lobe exp(-k a^2) with
-//    half power at visibility_deg/2 over a diffuse floor diffuse_db (a = incidence angle). So a
-//    wall straight ahead echoes from its boresight point, a wall seen at a grazing angle only
-//    through the beam's edge or its weak diffuse floor, and fades. Power falls as R^-2 (image
-//    theory: a large flat surface returns the source's mirror image at 2R), scaled by the
-//    material's calibrated reflection factor.
+//    A surface answers from the point where the boresight meets it (or, when the boresight
+//    misses it, from its end nearest the boresight, through the beam's edge) with the material's
+//    response to the incidence angle a there: a specular lobe exp(-k a^2) with half power at
+//    a = visibility_deg/2 over a diffuse floor diffuse_db. That is the thesis' 6.2.2 measurement
+//    (sensor aimed at one spot from several angles) by construction, and for walls, whose
+//    visibility equals the beam width, the same level as pure specular reflection off the
+//    normal's foot seen through the beam. Walls seen at a grazing angle fade to the floor.
+//    Power falls as R^-2 (image theory: a large flat surface returns the source's mirror image
+//    at 2R), scaled by the material's calibrated reflection factor.
 //  - Transmission: every surface a path crosses (within its height) multiplies the echo by the
 //    material's calibrated transmission factor (two-way); this is also the occlusion model.
 //  - First-order multipath: a strong reflector (>= 0 dBsm) seen through the mirror of a

@@ -1,6 +1,7 @@
 // Issue 3's acceptance criteria, each run through the core's chain (radar::SignalChain /
 // IfProcessor) the way the workbench and the thesis' procedures use the sensor.
 
+#include "geometry.h"
 #include "physics.h"
 #include "simtestsupport.h"
 
@@ -223,6 +224,35 @@ TEST(Acceptance, BrickWallFadesAtFortyDegrees)
     const double straight = test::peakLevel(sim, config, normal, 2.5, 5.0);
     const double angled = test::peakLevel(sim, config, oblique, 2.5, 5.0);
     EXPECT_LE(angled, straight - 10.0);
+}
+
+TEST(Acceptance, VisibilityProcedureGivesBackTheMaterials)
+{
+    // Thesis 6.2.2: the sensor 2 m from a wall, always aimed at the same spot, from -50 to 50
+    // deg; the -3 dB width of the echo is the visibility, the level far out the diffuse floor.
+    RadarConfig config = perRampConfig();
+    config.processing.padding = 8;
+    for (const std::string material : {"brick", "glass", "aluminium"}) {
+        Scene s = test::emptyScene();
+        s.walls.push_back({{2.0, -10.0}, {2.0, 10.0}, material, {0.0, 3.0}});
+        Simulator sim(s);
+        std::vector<double> levels;
+        for (int deg = -50; deg <= 50; ++deg) {
+            const double a = deg * kPi / 180.0;
+            SensorState st = sim.initialState();
+            st.x = 2.0 - 2.0 * std::cos(a);
+            st.y = -2.0 * std::sin(a);
+            st.headingDeg = -deg;
+            levels.push_back(test::peakLevel(sim, config, st, 1.7, 2.3));
+        }
+        const Material &m = s.materials.at(material);
+        EXPECT_NEAR(halfPowerWidth(levels, -50.0, 1.0), m.visibilityDeg, 1.0) << material;
+        const double normal = levels[50];
+        if (m.diffuseDb > -30.0) { // lower floors are under the noise at 2 m
+            EXPECT_NEAR(levels.front() - normal, m.diffuseDb, 1.0) << material;
+        }
+        EXPECT_LT(levels.back() - normal, -10.0) << material;
+    }
 }
 
 TEST(Acceptance, ReflectorSeenThroughGlassHiddenByBrick)
