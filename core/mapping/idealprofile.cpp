@@ -6,18 +6,6 @@
 
 namespace radar::mapping {
 
-namespace {
-
-double sinc2(double x)
-{
-    if (std::abs(x) < 1e-9)
-        return 1.0;
-    const double s = std::sin(std::numbers::pi * x) / (std::numbers::pi * x);
-    return s * s;
-}
-
-} // namespace
-
 IdealProfiler::IdealProfiler(GroundTruth truth, IdealProfileOptions options)
     : m_truth(std::move(truth)), m_o(options), m_rng(options.seed)
 {
@@ -52,9 +40,13 @@ void IdealProfiler::castRay(double x, double y, double angle, double gainLin, st
         const double db = m_o.levelAt1mDb - 20.0 * std::log10(std::max(h.d, 0.1)) + h.s->reflectivityDb + specDb + throughDb;
         const double p = gainLin * std::pow(10.0, db / 10.0);
         const double f = h.d / m_o.binM;
-        const int c = static_cast<int>(std::lround(f));
-        for (int i = std::max(0, c - 3); i <= std::min(m_o.bins - 1, c + 3); ++i)
-            power[i] += p * sinc2(i - f);
+        // The rectangular window's sinc^2 leakage over the whole profile (a cut-off tail would
+        // look like a target): sin^2(pi (i - f)) = sin^2(pi f) for every integer i.
+        const double s2 = std::pow(std::sin(std::numbers::pi * f), 2);
+        for (int i = 0; i < m_o.bins; ++i) {
+            const double x = std::numbers::pi * (i - f);
+            power[i] += std::abs(x) < 1e-6 ? p : p * s2 / (x * x);
+        }
         throughDb += h.s->transmittanceDb;
     }
 }

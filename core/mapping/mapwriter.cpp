@@ -61,9 +61,9 @@ std::uint8_t trinary(float p, bool observed)
 {
     if (!observed)
         return kPgmUnknown;
-    if (p > kOccupiedThresh)
+    if (p > static_cast<float>(kOccupiedThresh))
         return kPgmOccupied;
-    if (p < kFreeThresh)
+    if (p < static_cast<float>(kFreeThresh))
         return kPgmFree;
     return kPgmUnknown;
 }

@@ -28,7 +28,6 @@ ProfileInterpreter::ProfileInterpreter(const MappingParams &params) : m_p(params
 
 void ProfileInterpreter::interpret(std::span<const float> db, double binM)
 {
-    sharpen(db, m_p.sharpenWidth, m_sharp);
     const int bins = static_cast<int>(db.size());
     m_before.assign(db.size(), 0);
     m_above.assign(db.size(), 0);
@@ -43,8 +42,13 @@ void ProfileInterpreter::interpret(std::span<const float> db, double binM)
     const int first = std::max(0, static_cast<int>(std::ceil(m_p.rangeMinM / binM - 1e-9)));
     const int last = std::min(bins - 1, static_cast<int>(std::floor(m_p.rangeMaxM / binM + 1e-9)));
     m_r0 = m_rEnd = first * binM;
+    m_sharp.assign(db.size(), 0.0f);
     if (bins == 0 || !(binM > 0) || last <= first)
         return;
+    // Eq. 5.1 over the valid bins only: the bins below the band edge (DC removed, high-pass)
+    // would drag the local mean down and fake targets next to them.
+    sharpen(db.subspan(first, last - first + 1), m_p.sharpenWidth, m_valid);
+    std::copy(m_valid.begin(), m_valid.end(), m_sharp.begin() + first);
     findTargets(first, last);
     buildTable(first, last, binM);
 }

@@ -31,7 +31,7 @@ public:
     void interpret(std::span<const float> db, double binM);
 
     // Per-bin results.
-    const std::vector<float> &sharpened() const { return m_sharp; }
+    const std::vector<float> &sharpened() const { return m_sharp; } // 0 outside the valid bins
     const std::vector<int> &targetsBefore() const { return m_before; } // n per bin
     int targetCount() const { return m_targets; }                         // N
     const std::vector<BinTerms> &binTermsTable() const { return m_terms; }
@@ -53,6 +53,7 @@ private:
 
     MappingParams m_p;
     std::vector<float> m_sharp;
+    std::vector<float> m_valid;
     std::vector<int> m_before;
     std::vector<char> m_above;
     std::vector<BinTerms> m_terms;

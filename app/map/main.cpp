@@ -1,0 +1,107 @@
+// radar-map: builds an occupancy map from a recording or a simulated scene drive and writes
+// the ROS map_server pair plus a colour PNG (shared/spec/cli.md).
+
+#include "mapinputs.h"
+#include "mapoptions.h"
+#include "mapquality.h"
+#include "mapwriter.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include "radar/version.h"
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+using namespace radar;
+
+namespace {
+
+bool evaluate(const mapapp::MapOptions &o, const mapping::MapSnapshot &snapshot)
+{
+    std::ifstream in(o.scene);
+    mapping::GroundTruth truth;
+    std::string error;
+    nlohmann::json scene;
+    try {
+        scene = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception &e) {
+        std::cerr << "radar-map: " << o.scene << ": not valid JSON (" << e.what() << ")\n";
+        return false;
+    }
+    if (!mapping::groundTruthFromScene(scene, truth, error)) {
+        std::cerr << "radar-map: " << o.scene << ": " << error << "\n";
+        return false;
+    }
+    mapping::QualityOptions q;
+    q.rangeMinM = o.params.rangeMinM;
+    q.rangeMaxM = o.params.rangeMaxM;
+    q.beamWidthDeg = o.params.beamWidthDeg;
+    const mapping::MapQuality r = mapping::evaluateMap(snapshot, truth, snapshot.trajectory, q);
+    std::printf("precision=%.3f recall=%.3f occupied=%d seeable=%d tolerance=%.2f\n", r.precision, r.recall,
+                r.occupiedCells, r.seeableSamples, q.toleranceM);
+    return true;
+}
+
+int run(const mapapp::MapOptions &o)
+{
+    const auto start = std::chrono::steady_clock::now();
+    auto mapper = mapping::makeMapper(o.algorithm, o.params);
+    mapapp::InputStats stats;
+    std::string error;
+    const bool ok = o.scene.empty() ? mapapp::mapRecording(o.recording, o.perRamp, *mapper, stats, error)
+                                    : mapapp::mapScene(o.scene, o.radarConfig, o.rateHz, o.perRamp, *mapper, stats, error);
+    if (!ok) {
+        std::cerr << "radar-map: " << error << "\n";
+        return 1;
+    }
+    if (stats.skipped > 0)
+        std::cerr << "radar-map: skipped " << stats.skipped << " of " << stats.frames << " frames without a usable pose\n";
+    const mapping::MapSnapshot snapshot = mapper->snapshot();
+    mapping::ImageOptions image;
+    image.normals = o.normals;
+    image.scale = o.scale;
+    if (!mapping::writeRosMap(snapshot, o.out, error) || !mapping::writeImage(snapshot, o.out + ".png", image, error)) {
+        std::cerr << "radar-map: " << error << "\n";
+        return 1;
+    }
+    if (o.evaluate && !evaluate(o, snapshot))
+        return 1;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("measurements=%llu cells=%d*%d seconds=%.2f\n", static_cast<unsigned long long>(snapshot.measurements),
+                snapshot.width, snapshot.height, seconds);
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    try {
+        std::string error;
+        const auto options = mapapp::parseMapOptions(std::vector<std::string>(argv + 1, argv + argc), error);
+        if (!options) {
+            std::cerr << "radar-map: " << error << "\n";
+            return 2;
+        }
+        if (options->help) {
+            std::cout << mapapp::mapUsage();
+            return 0;
+        }
+        if (options->version) {
+            std::cout << "radar-map " << kVersion << "\n";
+            return 0;
+        }
+        return run(*options);
+    } catch (const std::bad_alloc &) {
+        std::cerr << "radar-map: out of memory while mapping; try a coarser --resolution\n";
+        return 1;
+    } catch (const std::exception &e) {
+        std::cerr << "radar-map: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,190 @@
+#include "mapinputs.h"
+
+#include "configjson.h"
+#include "derivedparams.h"
+#include "ifprocessor.h"
+#include "radarconfig.h"
+#include "recordingreader.h"
+#include "simulator.h"
+#include "validation.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+
+namespace radar::mapapp {
+
+namespace {
+
+bool loadRadarConfig(const std::string &path, RadarConfig &out, std::string &error)
+{
+    std::ifstream in(path);
+    if (!in) {
+        error = path + ": cannot open the radar configuration";
+        return false;
+    }
+    nlohmann::json json;
+    try {
+        json = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception &e) {
+        error = path + ": not valid JSON (" + e.what() + ")";
+        return false;
+    }
+    if (json.is_object())
+        json.erase("config_id");
+    const auto errors = fromJson(json, RadarConfig{}, out);
+    if (!errors.empty()) {
+        error = path + ": " + errors.front().field + ": " + errors.front().message;
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+bool mapScene(const std::string &path, const std::string &radarConfigPath, double rateHz, bool perRamp, mapping::Mapper &mapper, InputStats &stats, std::string &error)
+{
+    sim::Scene scene;
+    if (!sim::loadSceneFile(path, scene, error)) {
+        error = path + ": " + error;
+        return false;
+    }
+    sim::Simulator simulator(scene);
+    if (!simulator.hasTrajectory()) {
+        error = path + ": the scene has no trajectory to drive (scene.md \"trajectory\")";
+        return false;
+    }
+    RadarConfig config;
+    if (!radarConfigPath.empty() && !loadRadarConfig(radarConfigPath, config, error))
+        return false;
+    config.processing.ramps = perRamp ? RampProcessing::PerRamp : RampProcessing::WholeCapture;
+    const DerivedParams derived = derive(config);
+    IfProcessor processor(config);
+    sim::SensorState base;
+    base.x = scene.sensor.position[0];
+    base.y = scene.sensor.position[1];
+    base.z = scene.sensor.position[2];
+    base.headingDeg = scene.sensor.headingDeg;
+    const double period = rateHz > 0 ? 1.0 / rateHz : derived.framePeriodS;
+    const double duration = simulator.trajectoryDuration();
+    std::vector<std::int16_t> codes;
+    mapping::Measurement m;
+    const auto frames = static_cast<std::uint64_t>(std::floor(duration / period + 1e-9)) + 1;
+    for (std::uint64_t i = 0; i < frames; ++i) {
+        const double t = i * period;
+        const sim::SensorState s = simulator.trajectoryState(t, base);
+        simulator.acquire(config, derived, t, s, codes);
+        const Spectrum &spectrum = processor.process(codes);
+        m.pose = {s.x, s.y, s.z, s.headingDeg + s.sweeperDeg + s.panDeg};
+        m.db = spectrum.db;
+        m.binM = spectrum.binM;
+        ++stats.frames;
+        if (!mapper.integrate(m, error)) {
+            error = "simulated frame at " + std::to_string(t) + " s: " + error;
+            return false;
+        }
+    }
+    return true;
+}
+
+namespace {
+
+// Per configuration: its processor (IF frames) and bin size (spectrum frames).
+struct ConfigProcessing {
+    std::unique_ptr<IfProcessor> processor;
+    double binM = 0;
+};
+
+bool prepareConfig(const recording::ConfigRecord &rec, bool perRamp, ConfigProcessing &out, std::string &error)
+{
+    nlohmann::json json, derivedJson;
+    try {
+        json = nlohmann::json::parse(rec.json);
+        if (!rec.derivedJson.empty())
+            derivedJson = nlohmann::json::parse(rec.derivedJson);
+    } catch (const nlohmann::json::exception &e) {
+        error = "configuration " + std::to_string(rec.configId) + " is not valid JSON (" + e.what() + ")";
+        return false;
+    }
+    RadarConfig config;
+    nlohmann::json settings = json;
+    if (settings.is_object())
+        settings.erase("config_id");
+    const auto errors = fromJson(settings, RadarConfig{}, config);
+    if (!errors.empty()) {
+        error = "configuration " + std::to_string(rec.configId) + " is not usable: " + errors.front().message;
+        return false;
+    }
+    config.processing.ramps = perRamp ? RampProcessing::PerRamp : RampProcessing::WholeCapture;
+    out.processor = std::make_unique<IfProcessor>(config);
+    out.binM = out.processor->derived().binM;
+    if (derivedJson.is_object() && derivedJson.contains("bin_m") && derivedJson["bin_m"].is_number())
+        out.binM = derivedJson["bin_m"].get<double>();
+    return true;
+}
+
+} // namespace
+
+bool mapRecording(const std::string &path, bool perRamp, mapping::Mapper &mapper, InputStats &stats, std::string &error)
+{
+    recording::RecordingReader reader;
+    if (!reader.open(path, error))
+        return false;
+    std::map<std::uint32_t, ConfigProcessing> configs;
+    recording::FrameCursor cursor = reader.cursor();
+    Frame frame;
+    mapping::Measurement m;
+    while (cursor.next(frame, error)) {
+        ++stats.frames;
+        if (!frame.pose.known()) {
+            ++stats.skipped;
+            continue;
+        }
+        auto it = configs.find(frame.configId);
+        if (it == configs.end()) {
+            const recording::ConfigRecord *rec = reader.config(frame.configId);
+            if (!rec) {
+                error = path + ": frame " + std::to_string(frame.seq) + " names configuration "
+                        + std::to_string(frame.configId) + ", which the recording does not hold";
+                return false;
+            }
+            ConfigProcessing cp;
+            if (!prepareConfig(*rec, perRamp, cp, error)) {
+                error = path + ": " + error;
+                return false;
+            }
+            it = configs.emplace(frame.configId, std::move(cp)).first;
+        }
+        if (frame.kind == FrameKind::If) {
+            const Spectrum &s = it->second.processor->process(frame.ifCodes);
+            m.db = s.db;
+            m.binM = s.binM;
+        } else {
+            m.db = frame.spectrumDb;
+            m.binM = it->second.binM;
+        }
+        m.pose = {frame.pose.x, frame.pose.y, std::isfinite(frame.pose.z) ? frame.pose.z : 0.0,
+                  double(frame.pose.headingDeg) + frame.sweeperDeg + frame.panDeg};
+        std::string why;
+        if (!mapper.integrate(m, why))
+            ++stats.skipped; // a damaged frame costs only itself
+    }
+    if (!error.empty()) {
+        error = path + ": " + error;
+        return false;
+    }
+    if (stats.frames == 0) {
+        error = path + ": the recording holds no frames";
+        return false;
+    }
+    if (stats.skipped == stats.frames) {
+        error = path + ": none of the recording's " + std::to_string(stats.frames) + " frames has a usable pose";
+        return false;
+    }
+    return true;
+}
+
+} // namespace radar::mapapp

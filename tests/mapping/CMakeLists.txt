@@ -1,0 +1,10 @@
+radar_add_test_suite(mapping_tests
+  SOURCES
+    grid_test.cpp
+    interpretation_test.cpp
+    iteration_test.cpp
+    output_test.cpp
+    params_test.cpp
+    quality_test.cpp
+    update_test.cpp
+  LIBS radar_mapping ZLIB::ZLIB Threads::Threads)
