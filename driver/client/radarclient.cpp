@@ -286,7 +286,7 @@ public:
         finish(code == 0, p.answer, code, message);
     }
 
-    void finish(bool ok, const QByteArray &answer, int code, const QString &message)
+    void finish(bool ok, QByteArray answer, int code, QString message) // by value: the pending entry goes away
     {
         Pending p = std::move(pending.front());
         pending.pop_front();

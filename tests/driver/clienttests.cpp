@@ -1,0 +1,284 @@
+// The Qt client against a real in-process server (QSignalSpy inside gtest, QCoreApplication).
+#include "radarclient.h"
+#include "testserver.h"
+
+#include "derivedparams.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QSignalSpy>
+#include <QTcpServer>
+#include <QTcpSocket>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <thread>
+
+using namespace radar;
+using namespace radar::test;
+using radar::client::RadarClient;
+
+namespace {
+
+void ensureApp()
+{
+    static int argc = 1;
+    static char name[] = "driver_client_tests";
+    static char *argv[] = {name, nullptr};
+    static QCoreApplication *app = new QCoreApplication(argc, argv);
+    (void)app;
+}
+
+// Runs the event loop until `done` or the timeout.
+bool waitFor(const std::function<bool()> &done, int timeoutMs = 5000)
+{
+    QElapsedTimer t;
+    t.start();
+    while (!done() && t.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    return done();
+}
+
+bool waitConnected(RadarClient &c, int timeoutMs = 5000)
+{
+    return waitFor([&] { return c.state() == RadarClient::State::Connected; }, timeoutMs);
+}
+
+class ClientTest : public ::testing::Test {
+protected:
+    void SetUp() override { ensureApp(); }
+};
+
+} // namespace
+
+TEST_F(ClientTest, ConnectsChecksIdentityAndReportsTheConfiguration)
+{
+    TestServer s;
+    RadarClient c;
+    QSignalSpy states(&c, &RadarClient::stateChanged);
+    QSignalSpy configs(&c, &RadarClient::configReceived);
+    c.connectToServer("127.0.0.1", s.srv->port());
+    ASSERT_TRUE(waitConnected(c)) << c.stateReason().toStdString();
+    EXPECT_TRUE(c.identity().contains("Lambda-FAKE"));
+    ASSERT_GE(states.count(), 2);
+    EXPECT_EQ(states.first().at(0).value<RadarClient::State>(), RadarClient::State::Connecting);
+    ASSERT_TRUE(waitFor([&] { return configs.count() > 0; }));
+    auto cfg = configs.first().at(0).value<RadarConfig>();
+    EXPECT_EQ(cfg, RadarConfig{});
+    EXPECT_EQ(configs.first().at(2).value<DerivedParams>().step, 80);
+    c.disconnectFromServer();
+    EXPECT_EQ(c.state(), RadarClient::State::Disconnected);
+}
+
+TEST_F(ClientTest, StreamingDeliversEveryFrameInOrder)
+{
+    TestServer s(fakeOptions(false));
+    RadarClient c;
+    std::vector<std::uint64_t> seqs;
+    QObject::connect(&c, &RadarClient::framesArrived, [&](const std::vector<Frame> &frames) {
+        for (const auto &f : frames) {
+            EXPECT_EQ(f.kind, FrameKind::If);
+            EXPECT_EQ(f.ifCodes.size(), 288u);
+            seqs.push_back(f.seq);
+        }
+    });
+    c.connectToServer("127.0.0.1", s.srv->port());
+    ASSERT_TRUE(waitConnected(c));
+    c.setStreaming(true);
+    ASSERT_TRUE(waitFor([&] { return seqs.size() >= 100; }, 10000)) << seqs.size();
+    for (std::size_t i = 1; i < seqs.size(); ++i)
+        ASSERT_EQ(seqs[i], seqs[i - 1] + 1);
+    EXPECT_EQ(c.framesMissed(), 0u);
+    EXPECT_EQ(c.framesReceived(), seqs.size());
+    c.setStreaming(false);
+}
+
+TEST_F(ClientTest, FallingBehindTheRingIsCountedAsGaps)
+{
+    auto o = fakeOptions(true);
+    o.ringFrames = 1024;
+    TestServer s(o);
+    RadarClient c;
+    std::vector<std::uint64_t> seqs;
+    quint64 gapSum = 0;
+    QObject::connect(&c, &RadarClient::framesArrived, [&](const std::vector<Frame> &frames) {
+        for (const auto &f : frames)
+            seqs.push_back(f.seq);
+    });
+    QObject::connect(&c, &RadarClient::gap, [&](quint64 n) { gapSum += n; });
+    c.connectToServer("127.0.0.1", s.srv->port());
+    ASSERT_TRUE(waitConnected(c));
+    c.setStreaming(true);
+    ASSERT_TRUE(waitFor([&] { return seqs.size() >= 10; }));
+    // Stall the client's event loop while the unpaced server acquires more than its ring holds.
+    auto sync = s.connect();
+    std::uint64_t stallStart = seqs.back();
+    Frame newest;
+    std::string error;
+    do {
+        ASSERT_TRUE(sync.queryFrame("FETC:IF?", newest, error)) << error;
+    } while (newest.seq < stallStart + 1500);
+    ASSERT_TRUE(waitFor([&] { return gapSum > 0 && seqs.size() > 50; }, 10000))
+        << "received " << seqs.size() << " gaps " << gapSum << " last " << (seqs.empty() ? 0 : seqs.back()) << " "
+        << c.stateReason().toStdString();
+    EXPECT_EQ(c.framesMissed(), gapSum);
+    EXPECT_EQ(c.framesReceived() + c.framesMissed(), seqs.back() - seqs.front() + 1) << "every seq is either received or missed";
+    for (std::size_t i = 1; i < seqs.size(); ++i)
+        ASSERT_GT(seqs[i], seqs[i - 1]);
+}
+
+TEST_F(ClientTest, ApplyConfigAndErrorsAsSignals)
+{
+    TestServer s;
+    RadarClient c;
+    QSignalSpy configs(&c, &RadarClient::configReceived);
+    QSignalSpy failures(&c, &RadarClient::commandFailed);
+    c.connectToServer("127.0.0.1", s.srv->port());
+    ASSERT_TRUE(waitConnected(c));
+    ASSERT_TRUE(waitFor([&] { return configs.count() == 1; }));
+    RadarConfig cfg;
+    cfg.adc.divider = 2;
+    cfg.adc.samples = 8000; // needs DIV first: 8000 * 8 would overflow the buffer
+    cfg.processing.window = WindowKind::Hann;
+    cfg.dds.pattern = SweepPattern::Triangle;
+    cfg.dds.bandwidthHz = 150e6;
+    cfg.detector.mode = DetectorMode::Threshold;
+    cfg.detector.thresholdDb = -42;
+    c.applyConfig(cfg);
+    ASSERT_TRUE(waitFor([&] { return configs.count() == 2; }));
+    EXPECT_EQ(failures.count(), 0) << (failures.count() ? failures.first().at(2).toString().toStdString() : "");
+    EXPECT_EQ(configs.last().at(0).value<RadarConfig>(), cfg);
+    EXPECT_GT(configs.last().at(1).toUInt(), configs.first().at(1).toUInt());
+    auto sync = s.connect();
+    std::string answer, error;
+    ASSERT_TRUE(sync.query("CONF:ADC:SAMP?", answer, error));
+    EXPECT_EQ(answer, "8000");
+
+    c.sendCommand("CONF:ADC:SAMP 99999");
+    ASSERT_TRUE(waitFor([&] { return failures.count() == 1; }));
+    EXPECT_EQ(failures.first().at(0).toString(), "CONF:ADC:SAMP 99999");
+    EXPECT_EQ(failures.first().at(1).toInt(), -222);
+    EXPECT_TRUE(failures.first().at(2).toString().contains("16384")) << failures.first().at(2).toString().toStdString();
+
+    bool called = false, ok = false;
+    QByteArray got;
+    c.query("CONF:ADC:DIV?", [&](bool o, const QByteArray &a, const QString &) {
+        called = true;
+        ok = o;
+        got = a;
+    });
+    ASSERT_TRUE(waitFor([&] { return called; }));
+    EXPECT_TRUE(ok);
+    EXPECT_EQ(got, "2");
+    called = false;
+    QString why;
+    c.query("NO:SUCH?", [&](bool o, const QByteArray &, const QString &e) {
+        called = true;
+        ok = o;
+        why = e;
+    });
+    ASSERT_TRUE(waitFor([&] { return called; }));
+    EXPECT_FALSE(ok);
+    EXPECT_TRUE(why.startsWith("-113")) << why.toStdString();
+    EXPECT_EQ(c.state(), RadarClient::State::Connected);
+}
+
+TEST_F(ClientTest, LockIsReportedAndRefusedWhileAnotherHoldsIt)
+{
+    TestServer s;
+    RadarClient a, b;
+    QSignalSpy lockA(&a, &RadarClient::lockChanged);
+    QSignalSpy failB(&b, &RadarClient::commandFailed);
+    a.connectToServer("127.0.0.1", s.srv->port());
+    b.connectToServer("127.0.0.1", s.srv->port());
+    ASSERT_TRUE(waitConnected(a) && waitConnected(b));
+    a.requestLock();
+    ASSERT_TRUE(waitFor([&] { return lockA.count() == 1; }));
+    EXPECT_TRUE(lockA.first().at(0).toBool());
+    b.requestLock();
+    ASSERT_TRUE(waitFor([&] { return failB.count() == 1; }));
+    EXPECT_EQ(failB.first().at(1).toInt(), -203);
+    b.sendCommand("CONF:ADC:SAMP 256");
+    ASSERT_TRUE(waitFor([&] { return failB.count() == 2; }));
+    EXPECT_EQ(failB.last().at(1).toInt(), -203);
+    a.releaseLock();
+    EXPECT_FALSE(lockA.last().at(0).toBool());
+}
+
+TEST_F(ClientTest, RefusedThenReconnectsWhenTheServerAppears)
+{
+    uint16_t port;
+    {
+        TestServer probe; // find a free port, then free it
+        port = probe.srv->port();
+    }
+    RadarClient c;
+    c.setReconnectDelaysMs(50, 200);
+    c.connectToServer("127.0.0.1", port);
+    ASSERT_TRUE(waitFor([&] { return c.state() == RadarClient::State::Refused; }));
+    EXPECT_FALSE(c.stateReason().isEmpty());
+    auto o = fakeOptions();
+    o.port = port;
+    o.quiet = true;
+    server::RadarServer srv(o);
+    std::string error;
+    ASSERT_TRUE(srv.start(error)) << error;
+    EXPECT_TRUE(waitConnected(c, 5000)) << c.stateReason().toStdString();
+    // Lost when it goes away, connected again when it is back.
+    srv.stop();
+    ASSERT_TRUE(waitFor([&] { return c.state() == RadarClient::State::Lost; }));
+    server::RadarServer again(o);
+    ASSERT_TRUE(again.start(error)) << error;
+    EXPECT_TRUE(waitConnected(c, 5000)) << c.stateReason().toStdString();
+}
+
+TEST_F(ClientTest, UnknownServerIsRefusedAsIncompatible)
+{
+    QTcpServer fake;
+    ASSERT_TRUE(fake.listen(QHostAddress::LocalHost));
+    QObject::connect(&fake, &QTcpServer::newConnection, [&] {
+        QTcpSocket *s = fake.nextPendingConnection();
+        QObject::connect(s, &QTcpSocket::readyRead, s, [s] {
+            s->readAll();
+            s->write("ACME,Toaster,42,1.0\n0,\"No error\"\n");
+        });
+    });
+    RadarClient c;
+    c.connectToServer("127.0.0.1", fake.serverPort());
+    ASSERT_TRUE(waitFor([&] { return c.state() == RadarClient::State::Incompatible; }));
+    EXPECT_TRUE(c.stateReason().contains("not a Lambda radar server")) << c.stateReason().toStdString();
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 300);
+    EXPECT_EQ(c.state(), RadarClient::State::Incompatible) << "no reconnect to an unknown server";
+}
+
+TEST_F(ClientTest, SilentServerTimesOut)
+{
+    QTcpServer silent;
+    ASSERT_TRUE(silent.listen(QHostAddress::LocalHost));
+    RadarClient c;
+    c.setConnectTimeoutMs(300);
+    c.setReconnectDelaysMs(5000, 5000);
+    c.connectToServer("127.0.0.1", silent.serverPort());
+    ASSERT_TRUE(waitFor([&] { return c.state() == RadarClient::State::Refused; }, 3000));
+    EXPECT_TRUE(c.stateReason().contains("no answer")) << c.stateReason().toStdString();
+}
+
+TEST_F(ClientTest, WrongTokenIsAuthFailedRightTokenConnects)
+{
+    std::string path = std::string(RADAR_BINARY_DIR) + "/driver-client-token.txt";
+    {
+        std::ofstream(path) << "tok-123\n";
+    }
+    auto o = fakeOptions();
+    o.tokenFile = path;
+    TestServer s(o);
+    RadarClient bad;
+    bad.connectToServer("127.0.0.1", s.srv->port(), "nope");
+    ASSERT_TRUE(waitFor([&] { return bad.state() == RadarClient::State::AuthFailed; }));
+    RadarClient good;
+    QSignalSpy configs(&good, &RadarClient::configReceived);
+    good.connectToServer("127.0.0.1", s.srv->port(), "tok-123");
+    ASSERT_TRUE(waitConnected(good));
+    EXPECT_TRUE(waitFor([&] { return configs.count() == 1; })) << "authenticated queries work";
+}
