@@ -15,11 +15,22 @@ std::mutex &plannerMutex()
 }
 
 // Plans live as long as the process: a handful of lengths are ever used, and keeping them
-// avoids re-planning when a configuration is switched back and forth.
+// avoids re-planning when a configuration is switched back and forth. They are destroyed at
+// exit so that leak checkers see a clean process.
+struct PlanCache {
+    std::map<int, fftwf_plan> plans;
+    ~PlanCache()
+    {
+        for (auto &[length, plan] : plans)
+            fftwf_destroy_plan(plan);
+        fftwf_cleanup();
+    }
+};
+
 std::map<int, fftwf_plan> &planCache()
 {
-    static std::map<int, fftwf_plan> cache;
-    return cache;
+    static PlanCache cache;
+    return cache.plans;
 }
 
 fftwf_plan planFor(int n)
