@@ -50,6 +50,7 @@ public:
 
     TraceStatistics &traces() { return m_traces; }
     WaterfallBuffer &waterfall() { return m_waterfall; }
+    const WaterfallBuffer &waterfall() const { return m_waterfall; }
     void setWaterfallPaused(bool paused) { m_waterfallPaused = paused; }
     bool waterfallPaused() const { return m_waterfallPaused; }
 

@@ -251,22 +251,27 @@ QWidget *ParameterPanel::buildDerived()
 QWidget *ParameterPanel::buildPresets()
 {
     auto *box = new QWidget(this);
-    auto *row = new QHBoxLayout(box);
-    row->setContentsMargins(0, 0, 0, 0);
+    auto *rows = new QVBoxLayout(box);
+    rows->setContentsMargins(0, 0, 0, 0);
+    auto *top = new QHBoxLayout;
+    auto *row = new QHBoxLayout;
+    rows->addLayout(top);
+    rows->addLayout(row);
     m_presetBox = new QComboBox(box);
     m_presetBox->setToolTip(tr("Presets: built-in ones first, then yours"));
-    m_presetBox->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    m_presetBox->setMinimumContentsLength(14);
+    m_presetBox->setSizeAdjustPolicy(QComboBox::AdjustToContents);
     auto *load = new QPushButton(tr("Load"), box);
     auto *save = new QPushButton(tr("Save..."), box);
     auto *import = new QPushButton(tr("Import..."), box);
     auto *exportButton = new QPushButton(tr("Export..."), box);
+    load->setToolTip(tr("Put the preset's values into the fields; Apply sends them"));
     save->setToolTip(tr("Save the fields as a user preset"));
     import->setToolTip(tr("Load a preset from a JSON file"));
     exportButton->setToolTip(tr("Write the fields to a JSON file"));
-    row->addWidget(new QLabel(tr("Preset"), box));
-    row->addWidget(m_presetBox, 1);
-    row->addWidget(load);
+    top->addWidget(new QLabel(tr("Preset"), box));
+    top->addWidget(m_presetBox, 1);
+    top->addWidget(load);
+    row->addStretch(1);
     row->addWidget(save);
     row->addWidget(import);
     row->addWidget(exportButton);

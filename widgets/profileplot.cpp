@@ -59,10 +59,13 @@ ProfilePlot::ProfilePlot(LiveData *data, QWidget *parent)
     m_readout->setTextAlignment(Qt::AlignRight);
     m_readout->setBrush(QColor(255, 255, 255, 210));
     m_readout->setPadding(QMargins(4, 2, 4, 2));
+    m_readout->setText(QString());
+    m_readout->setVisible(false);
     xAxis->setLabel(tr("Range (m)"));
     legend->setVisible(true);
     legend->setFont(QFont(font().family(), 8));
-    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignLeft | Qt::AlignTop);
+    axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignRight | Qt::AlignBottom);
+    legend->setBrush(QColor(255, 255, 255, 200));
     setContextMenuPolicy(Qt::CustomContextMenu);
     connect(this, &QWidget::customContextMenuRequested, this, &ProfilePlot::showMenu);
     connect(this, &QCustomPlot::mouseMove, this, [this](QMouseEvent *e) { updateCursor(xAxis->pixelToCoord(e->pos().x())); });

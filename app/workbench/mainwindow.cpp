@@ -180,7 +180,7 @@ void MainWindow::connectionChanged()
     m_connectionPanel->setIdentity(connected ? m_session->client()->identity() : QString());
 }
 
-QString MainWindow::bannerText() const { return m_banner->isVisible() ? m_banner->text() : QString(); }
+QString MainWindow::bannerText() const { return m_banner->isHidden() ? QString() : m_banner->text(); }
 
 void MainWindow::displayTick()
 {

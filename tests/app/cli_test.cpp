@@ -1,16 +1,17 @@
 // The program's exit codes and messages (shared/spec/cli.md), run as a user would.
+#include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
 namespace {
-struct Run {
+struct ProgramRun {
     int code = -1;
     QString out, err;
 };
 
-Run run(const QStringList &args, const QStringList &env = {})
+ProgramRun run(const QStringList &args, const QStringList &env = {})
 {
     QProcess p;
     QProcessEnvironment e = QProcessEnvironment::systemEnvironment();
@@ -35,17 +36,17 @@ Run run(const QStringList &args, const QStringList &env = {})
 
 TEST(Cli, HelpAndVersionExitZero)
 {
-    const Run help = run({"--help"});
+    const ProgramRun help = run({"--help"});
     EXPECT_EQ(help.code, 0);
     EXPECT_TRUE(help.out.contains("--screenshot"));
-    const Run version = run({"--version"});
+    const ProgramRun version = run({"--version"});
     EXPECT_EQ(version.code, 0);
     EXPECT_TRUE(version.out.startsWith("radar-workbench "));
 }
 
 TEST(Cli, BadUsageExitsTwoWithOneSentence)
 {
-    const Run r = run({"--lang", "klingon"});
+    const ProgramRun r = run({"--lang", "klingon"});
     EXPECT_EQ(r.code, 2);
     EXPECT_TRUE(r.err.startsWith("radar-workbench: --lang \"klingon\""));
     EXPECT_EQ(r.err.count('\n'), 1);
@@ -53,7 +54,7 @@ TEST(Cli, BadUsageExitsTwoWithOneSentence)
 
 TEST(Cli, NoDisplayIsSaidInWords)
 {
-    const Run r = run({}, {"QT_QPA_PLATFORM=", "DISPLAY=", "WAYLAND_DISPLAY="});
+    const ProgramRun r = run({}, {"QT_QPA_PLATFORM=", "DISPLAY=", "WAYLAND_DISPLAY="});
     EXPECT_EQ(r.code, 1);
     EXPECT_TRUE(r.err.contains("no display")) << r.err.toStdString();
 }
@@ -62,7 +63,7 @@ TEST(Cli, ScreenshotOfTheBuiltInSimulatorIsWritten)
 {
     QTemporaryDir dir;
     const QString png = dir.filePath("shot.png");
-    const Run r = run({"--screenshot", png, "--quit-after", "2"});
+    const ProgramRun r = run({"--screenshot", png, "--quit-after", "2"});
     EXPECT_EQ(r.code, 0) << r.err.toStdString();
     QImage image(png);
     EXPECT_FALSE(image.isNull());

@@ -104,13 +104,14 @@ TEST(EndToEnd, ARefusedApplyIsShownInWordsAndChangesNothing)
     MainWindow window(&session);
     ASSERT_TRUE(waitFor([&] { return session.serverConfig().has_value(); }, 15000));
     const quint32 before = session.serverConfigId();
-    // Valid for the GUI's checks but the client would refuse it the same way: send a
-    // configuration the core rejects straight through the session.
+    // The panel would not let this through (Apply is disabled); another client or a script
+    // could, so the session's path for a refusal is tested with it directly.
     RadarConfig bad = *session.serverConfig();
     bad.adc.samples = 8000; // x divider 8 > 16384
     QSignalSpy applied(&session, &Session::applyFinished);
     session.apply(bad);
-    ASSERT_TRUE(applied.wait(10000));
+    // The client may refuse it at once, before the event loop runs.
+    ASSERT_TRUE(applied.count() > 0 || applied.wait(10000));
     EXPECT_FALSE(applied.at(0).at(0).toBool());
     EXPECT_TRUE(applied.at(0).at(1).toString().contains("16384")) << applied.at(0).at(1).toString().toStdString();
     const nlohmann::json all = queryJson(session.client(), "CONF:ALL?");

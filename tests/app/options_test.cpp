@@ -63,7 +63,7 @@ TEST(Options, HelpAndVersionAreNotErrors)
     QString m;
     EXPECT_EQ(parse({"--help"}, o, m), ParseResult::Help);
     EXPECT_TRUE(m.contains("--connect"));
-    EXPECT_TRUE(m.contains("radar-workbench"));
+    EXPECT_TRUE(m.contains("Usage:"));
     EXPECT_EQ(parse({"--version"}, o, m), ParseResult::Version);
     EXPECT_TRUE(m.startsWith("radar-workbench "));
 }
