@@ -21,6 +21,18 @@ const Range kAngleWidth{0.0, 180.0, true, false};
 const Range kAnyAngle{-1.0e6, 1.0e6};
 const Range kRcs{-60.0, 60.0};
 
+// Limits that keep one acquisition well under a millisecond (the echo model is quadratic in the
+// surfaces: every path is checked against every surface). Far beyond any room the sensor sees.
+constexpr std::size_t kMaxWalls = 2000;
+constexpr std::size_t kMaxPolygons = 1000;
+constexpr std::size_t kMaxPolygonPoints = 200;
+constexpr std::size_t kMaxSurfaces = 4000;
+constexpr std::size_t kMaxReflectors = 1000;
+constexpr std::size_t kMaxMovers = 200;
+constexpr std::size_t kMaxPathPoints = 1000;
+constexpr std::size_t kMaxWaypoints = 100000;
+constexpr std::size_t kMaxMaterials = 200;
+
 const json *find(const json &object, const char *key)
 {
     const auto it = object.find(key);
@@ -60,6 +72,8 @@ Material parseMaterial(const json &v, const std::string &path, const Material *b
 void parseMaterials(const json &v, Scene &s)
 {
     requireObject(v, "materials");
+    if (v.size() > kMaxMaterials)
+        fail("materials", "defines " + std::to_string(v.size()) + " materials; allowed: at most " + std::to_string(kMaxMaterials));
     for (auto it = v.begin(); it != v.end(); ++it) {
         const std::string path = "materials." + it.key();
         if (it.key().empty() || it.key().size() > 64)
@@ -119,7 +133,7 @@ void parseSensor(const json &v, SensorSpec &sensor)
 
 void parseWalls(const json &v, Scene &s)
 {
-    const json &walls = array(v, "walls", 0);
+    const json &walls = array(v, "walls", 0, kMaxWalls);
     for (std::size_t i = 0; i < walls.size(); ++i) {
         const std::string path = element("walls", i);
         checkKeys(walls[i], path, {"from", "to", "material", "height"});
@@ -138,14 +152,14 @@ void parseWalls(const json &v, Scene &s)
 
 void parsePolygons(const json &v, Scene &s)
 {
-    const json &polygons = array(v, "polygons", 0);
+    const json &polygons = array(v, "polygons", 0, kMaxPolygons);
     for (std::size_t i = 0; i < polygons.size(); ++i) {
         const std::string path = element("polygons", i);
         checkKeys(polygons[i], path, {"points", "material", "height"});
         if (!find(polygons[i], "points"))
             fail(member(path, "points"), "missing; a polygon needs at least 3 points [x, y]");
         Polygon p;
-        const json &points = array(polygons[i]["points"], member(path, "points"), 3);
+        const json &points = array(polygons[i]["points"], member(path, "points"), 3, kMaxPolygonPoints);
         for (std::size_t k = 0; k < points.size(); ++k)
             p.points.push_back(point2(points[k], element(member(path, "points"), k)));
         for (std::size_t k = 0; k < p.points.size(); ++k) {
@@ -153,6 +167,12 @@ void parsePolygons(const json &v, Scene &s)
             if (std::hypot(b[0] - a[0], b[1] - a[1]) < 1e-3)
                 fail(element(member(path, "points"), (k + 1) % p.points.size()), "repeats the previous point; edges must be at least 1 mm long");
         }
+        std::size_t surfaces = s.walls.size() + p.points.size();
+        for (const Polygon &q : s.polygons)
+            surfaces += q.points.size();
+        if (surfaces > kMaxSurfaces)
+            fail(member(path, "points"), "the scene would have " + std::to_string(surfaces) +
+                                             " surfaces (walls and polygon edges); allowed: at most " + std::to_string(kMaxSurfaces));
         p.material = materialName(polygons[i], path, s);
         p.height = parseHeight(polygons[i], path, p.height);
         s.polygons.push_back(p);
@@ -161,7 +181,7 @@ void parsePolygons(const json &v, Scene &s)
 
 void parseReflectors(const json &v, Scene &s)
 {
-    const json &reflectors = array(v, "reflectors", 0);
+    const json &reflectors = array(v, "reflectors", 0, kMaxReflectors);
     for (std::size_t i = 0; i < reflectors.size(); ++i) {
         const std::string path = element("reflectors", i);
         checkKeys(reflectors[i], path, {"position", "rcs_dbsm"});
@@ -177,14 +197,14 @@ void parseReflectors(const json &v, Scene &s)
 
 void parseMovers(const json &v, Scene &s)
 {
-    const json &movers = array(v, "movers", 0);
+    const json &movers = array(v, "movers", 0, kMaxMovers);
     for (std::size_t i = 0; i < movers.size(); ++i) {
         const std::string path = element("movers", i);
         checkKeys(movers[i], path, {"path", "speed_mps", "rcs_dbsm", "loop", "z"});
         if (!find(movers[i], "path"))
             fail(member(path, "path"), "missing; a mover needs a path of at least 2 points [x, y]");
         Mover m;
-        const json &points = array(movers[i]["path"], member(path, "path"), 2);
+        const json &points = array(movers[i]["path"], member(path, "path"), 2, kMaxPathPoints);
         for (std::size_t k = 0; k < points.size(); ++k)
             m.path.push_back(point2(points[k], element(member(path, "path"), k)));
         if (const json *x = find(movers[i], "speed_mps"))
@@ -230,7 +250,7 @@ void parseTrajectory(const json &v, Scene &s)
         t.mountDeg = number(*x, "trajectory.mount_deg", kAnyAngle);
     if (!find(v, "waypoints"))
         fail("trajectory.waypoints", "missing; a trajectory needs at least one waypoint {t, x, y, heading_deg}");
-    const json &points = array(v["waypoints"], "trajectory.waypoints", 1);
+    const json &points = array(v["waypoints"], "trajectory.waypoints", 1, kMaxWaypoints);
     for (std::size_t i = 0; i < points.size(); ++i) {
         const std::string path = element("trajectory.waypoints", i);
         t.waypoints.push_back(parseWaypoint(points[i], path));

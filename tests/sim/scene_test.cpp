@@ -178,17 +178,34 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{R"({"walls": [{"from": [0, 0], "to": [1, 0], "material": "brick", "height": [2, 1]}]})", "walls[0].height:", "top > bottom"},
         BadCase{R"({"walls": [{"from": [0, "a"], "to": [1, 0], "material": "brick"}]})", "walls[0].from[1]:", "expected a number"},
         BadCase{R"({"walls": [{"to": [1, 0], "material": "brick"}]})", "walls[0].from:", "missing"},
-        BadCase{R"({"polygons": [{"points": [[0, 0], [1, 0]], "material": "brick"}]})", "polygons[0].points:", "at least 3"},
+        BadCase{R"({"polygons": [{"points": [[0, 0], [1, 0]], "material": "brick"}]})", "polygons[0].points:", "allowed: 3 to 200"},
         BadCase{R"({"reflectors": [{"position": [1, 0, 1], "rcs_dbsm": 100}]})", "reflectors[0].rcs_dbsm:", "[-60, 60]"},
         BadCase{R"({"movers": [{"path": [[0, 0], [1, 0]], "speed_mps": -1}]})", "movers[0].speed_mps:", "[0, 100]"},
         BadCase{R"({"movers": [{"path": [[0, 0], [1, 0]], "loop": "yes"}]})", "movers[0].loop:", "true or false"},
         BadCase{R"({"materials": {"x": {"reflectivity_db": -1}}})", "materials.x.transmittance_db:", "missing"},
         BadCase{R"({"materials": {"x": {"transmittance_db": 3, "reflectivity_db": -1}}})", "materials.x.transmittance_db:", "[-200, 0]"},
         BadCase{R"({"sample": {"distance_m": 0}})", "sample.distance_m:", "[0.1, 100]"},
-        BadCase{R"({"trajectory": {"waypoints": []}})", "trajectory.waypoints:", "at least 1"},
+        BadCase{R"({"trajectory": {"waypoints": []}})", "trajectory.waypoints:", "allowed: 1 to 100000"},
         BadCase{R"({"trajectory": {"waypoints": [{"t": 1, "x": 0, "y": 0}, {"t": 1, "x": 1, "y": 0}]}})", "trajectory.waypoints[1].t:", "increase"},
         BadCase{R"({"trajectory": {"waypoints": [{"t": 0, "x": 0, "y": 0}], "sweeper": {"amplitude_deg": 10, "period_s": 0}}})",
                 "trajectory.sweeper.period_s:", "(0, 1e+06]"}));
+
+TEST(SceneParse, SizeLimits)
+{
+    json j = minimal();
+    j["reflectors"] = json::array();
+    for (int i = 0; i < 1001; ++i)
+        j["reflectors"].push_back({{"position", {1.0 + i, 0.0, 1.0}}});
+    std::string e = refuse(j);
+    EXPECT_EQ(e.rfind("reflectors: has 1001 elements; allowed: 0 to 1000", 0), 0u) << e;
+    json k = minimal();
+    k["polygons"] = json::array();
+    json pentagon = {{"points", {{0, 0}, {1, 0}, {1, 1}, {0.5, 1.5}, {0, 1}}}, {"material", "brick"}};
+    for (int i = 0; i < 900; ++i) // 4500 edges
+        k["polygons"].push_back(pentagon);
+    e = refuse(k);
+    EXPECT_NE(e.find("surfaces"), std::string::npos) << e;
+}
 
 TEST(SceneParse, MissingFormatAndName)
 {
