@@ -1,5 +1,7 @@
 #include "recordsession.h"
 
+#include "framecodec.h"
+
 #include <nlohmann/json.hpp>
 
 namespace radar::record {
@@ -9,7 +11,8 @@ constexpr int kMaxTimeouts = 5; // FETCh waits 2 s per try: 10 s without a frame
 
 bool RecordSession::fail(const std::string &message)
 {
-    m_error = message;
+    if (m_error.empty())
+        m_error = message;
     return false;
 }
 
@@ -26,12 +29,13 @@ bool RecordSession::startAcquisition()
 void RecordSession::restoreAcquisition()
 {
     std::string error;
-    if (!m_wasContinuous && m_client.isConnected())
+    if (!m_wasContinuous && m_client.isConnected() && m_inFlight == 0)
         m_client.command("INIT:CONT OFF", error);
 }
 
-// Asks for the current configuration; it must be the one the frame was taken with (a change
-// takes effect at the next acquisition, so the answer can already be newer).
+// Asks for the current configuration; the answer may already be newer than the frame that
+// prompted the question (a change takes effect at the next acquisition): then that frame's
+// configuration stays unknown and handle() skips it.
 bool RecordSession::recordCurrentConfig()
 {
     std::string all, derived, error;
@@ -40,75 +44,153 @@ bool RecordSession::recordCurrentConfig()
     const auto json = nlohmann::json::parse(all, nullptr, false);
     if (!json.is_object() || !json.contains("config_id") || !json["config_id"].is_number_unsigned())
         return fail("the server's CONF:ALL? answer has no config_id: " + all.substr(0, 80));
-    const auto current = json["config_id"].get<std::uint32_t>();
-    if (!m_recorder.addConfig(current, all, derived))
+    if (!m_recorder.addConfig(json["config_id"].get<std::uint32_t>(), all, derived))
         return fail(m_recorder.lastError());
     return true;
 }
 
-bool RecordSession::fetchOne(const RecordLimits &limits, bool &gotFrame)
+// Each request carries its own SYST:ERR?, so a fetch that times out (no block, -230) still
+// produces exactly one line and the pipeline never loses count.
+bool RecordSession::sendFetch()
 {
-    gotFrame = false;
-    const std::string header = limits.spectrum ? "FETC:SPEC?" : "FETC:IF?";
-    const std::string line = m_haveSeq ? header + " " + std::to_string(m_lastSeq) : header;
-    Frame frame;
     std::string error;
-    if (!m_client.queryFrame(line, frame, error)) {
-        if (error.rfind("-230", 0) == 0 && m_client.isConnected()) {
-            if (++m_timeouts >= kMaxTimeouts)
-                return fail("the server sent no frame for " + std::to_string(2 * kMaxTimeouts) + " s");
-            return true;
-        }
+    if (!m_client.sendLine(m_header + " " + std::to_string(m_requestAfter) + ";:SYST:ERR?", error))
         return fail("lost the server: " + error);
-    }
-    m_timeouts = 0;
-    if (m_haveSeq && frame.seq <= m_lastSeq)
-        return true; // the server restarted its count; never record a seq twice
-    if (!m_recorder.hasConfig(frame.configId)) {
-        if (!recordCurrentConfig())
-            return false;
-        if (!m_recorder.hasConfig(frame.configId)) {
-            // Configuration changed again before we asked: this frame's settings are unknown,
-            // so it is skipped (it shows as a gap) rather than recorded with the wrong ones.
-            m_haveSeq = true;
-            m_lastSeq = frame.seq;
-            return true;
-        }
-    }
-    if (!m_recorder.writeFrame(frame))
-        return fail(m_recorder.failed() ? m_recorder.error() : m_recorder.lastError());
-    m_haveSeq = true;
-    m_lastSeq = frame.seq;
-    gotFrame = true;
+    ++m_requestAfter;
+    ++m_inFlight;
     return true;
 }
 
-bool RecordSession::run(const RecordLimits &limits)
+RecordSession::Reply RecordSession::readFetch(Frame &frame)
+{
+    std::string response, error;
+    bool block = false;
+    if (!m_client.readResponse(response, block, error)) {
+        fail("lost the server: " + error);
+        return Reply::Failed;
+    }
+    const bool isFrame = block;
+    std::string errorLine = response;
+    if (isFrame) {
+        const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t *>(response.data()), response.size());
+        if (!decodeFrame(bytes, frame, error)) {
+            fail("the server sent a malformed frame: " + error);
+            return Reply::Failed;
+        }
+        if (!m_client.readResponse(errorLine, block, error) || block) {
+            fail("lost the server: " + (error.empty() ? std::string("unexpected answer") : error));
+            return Reply::Failed;
+        }
+    }
+    --m_inFlight;
+    if (isFrame && errorLine.rfind("0,", 0) == 0)
+        return Reply::Frame;
+    if (errorLine.rfind("-230", 0) == 0)
+        return Reply::Timeout;
+    fail("the server refused " + m_header + ": " + errorLine);
+    return Reply::Failed;
+}
+
+// Reads the answers still in flight, keeping their frames when asked.
+bool RecordSession::drain(std::vector<Frame> *keep)
+{
+    while (m_inFlight > 0) {
+        Frame frame;
+        const Reply r = readFetch(frame);
+        if (r == Reply::Failed)
+            return false;
+        if (r == Reply::Frame && keep)
+            keep->push_back(std::move(frame));
+    }
+    return true;
+}
+
+bool RecordSession::handle(Frame &&frame, const RecordLimits &limits)
+{
+    if (m_haveSeq && frame.seq <= m_lastSeq)
+        return true; // a duplicate from a request sent before a gap showed (or a server restart)
+    if (limits.frames && m_received >= limits.frames)
+        return true;
+    if (!m_recorder.hasConfig(frame.configId)) {
+        std::vector<Frame> later;
+        if (!drain(&later) || !recordCurrentConfig())
+            return false;
+        if (m_recorder.hasConfig(frame.configId))
+            later.insert(later.begin(), std::move(frame));
+        for (Frame &f : later)
+            if (!handle(std::move(f), limits))
+                return false;
+        return true;
+    }
+    m_haveSeq = true;
+    m_lastSeq = frame.seq;
+    if (m_requestAfter < m_lastSeq) // fell behind the ring: ask from here on
+        m_requestAfter = m_lastSeq;
+    if (!m_queue->push(std::move(frame)))
+        return fail(m_queue->error());
+    ++m_received;
+    return true;
+}
+
+bool RecordSession::loop(const RecordLimits &limits)
 {
     using Clock = std::chrono::steady_clock;
-    if (!startAcquisition())
-        return false;
     const auto start = Clock::now();
     auto lastProgress = start;
     const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
-    bool ok = true;
-    while (!m_stop.load()) {
-        if (limits.frames && m_recorder.framesWritten() >= limits.frames)
-            break;
-        if (limits.seconds > 0 && elapsed() >= limits.seconds)
-            break;
-        bool got = false;
-        if (!fetchOne(limits, got)) {
-            ok = false;
-            break;
+    // The first frame: the newest one the server holds.
+    Frame first;
+    std::string error;
+    if (!m_client.queryFrame(m_header, first, error))
+        return fail("the server sent no frame: " + error);
+    if (!handle(std::move(first), limits))
+        return false;
+    m_requestAfter = m_lastSeq;
+    while (!m_stop.load() && !(limits.frames && m_received >= limits.frames) &&
+           !(limits.seconds > 0 && elapsed() >= limits.seconds)) {
+        while (m_inFlight < limits.pipelineDepth)
+            if (!sendFetch())
+                return false;
+        Frame frame;
+        const Reply r = readFetch(frame);
+        if (r == Reply::Failed)
+            return false;
+        if (r == Reply::Timeout) {
+            if (++m_timeouts >= kMaxTimeouts * limits.pipelineDepth)
+                return fail("the server sent no frame for " + std::to_string(2 * kMaxTimeouts) + " s");
+        } else {
+            m_timeouts = 0;
+            if (!handle(std::move(frame), limits))
+                return false;
         }
         if (m_progress && Clock::now() - lastProgress >= std::chrono::seconds(1)) {
             lastProgress = Clock::now();
             m_progress(m_recorder.framesWritten(), m_recorder.framesMissed(), elapsed());
         }
     }
+    // Frames that arrive while the pipeline drains are recorded too, up to the frame limit.
+    std::vector<Frame> tail;
+    if (!drain(&tail))
+        return false;
+    for (Frame &f : tail)
+        if (!handle(std::move(f), limits))
+            return false;
     if (m_progress)
         m_progress(m_recorder.framesWritten(), m_recorder.framesMissed(), elapsed());
+    return true;
+}
+
+bool RecordSession::run(const RecordLimits &limits)
+{
+    m_header = limits.spectrum ? "FETC:SPEC?" : "FETC:IF?";
+    if (!startAcquisition())
+        return false;
+    recording::FrameWriterQueue queue(m_recorder);
+    m_queue = &queue;
+    bool ok = loop(limits);
+    if (!queue.finish() && ok)
+        ok = fail(queue.error());
+    m_queue = nullptr;
     return ok;
 }
 

@@ -3,6 +3,7 @@
 add_library(radar_recording STATIC
   framecursor.cpp
   framerow.cpp
+  framewriterqueue.cpp
   recorder.cpp
   recordingreader.cpp
   recordingschema.cpp

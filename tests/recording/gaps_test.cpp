@@ -5,6 +5,7 @@
 
 #include "recordingtestutil.h"
 
+#include "framewriterqueue.h"
 #include "recorder.h"
 #include "recordingreader.h"
 
@@ -97,4 +98,45 @@ TEST(RecordingGaps, StarvedRecorderAccountsForEveryMissedFrame)
     }
     for (std::uint64_t s = 0; s < span; ++s)
         ASSERT_EQ(covered[s], 1) << "seq " << s;
+}
+
+// The writer queue between network and disk: every pushed frame is either written or counted
+// as dropped, dropped frames inside the recording show as gaps, and a failed recorder makes
+// push() refuse with the recorder's reason.
+TEST(RecordingGaps, WriterQueueAccountsForEveryFrameItIsHanded)
+{
+    ScratchDir dir;
+    Recorder rec;
+    ASSERT_TRUE(rec.create(dir.file("q.radrec"), SessionInfo{}));
+    ASSERT_TRUE(rec.addConfig(1, configJson(RadarConfig{}, 1), derivedJson(RadarConfig{})));
+    std::uint64_t pushed = 0;
+    {
+        FrameWriterQueue queue(rec, 8); // small: some frames of a fast burst are dropped
+        for (std::uint64_t seq = 0; seq < 3000; ++seq, ++pushed)
+            ASSERT_TRUE(queue.push(makeIfFrame(seq)));
+        ASSERT_TRUE(queue.finish());
+        EXPECT_EQ(rec.framesWritten() + queue.dropped(), pushed);
+        EXPECT_LE(rec.framesMissed(), queue.dropped());
+        EXPECT_EQ(queue.queued(), 0u);
+        EXPECT_FALSE(queue.push(makeIfFrame(5000))); // finished: refuses
+    }
+    ASSERT_TRUE(rec.close());
+    RecordingReader reader;
+    std::string error;
+    ASSERT_TRUE(reader.open(dir.file("q.radrec"), error));
+    EXPECT_EQ(reader.frameCount(), rec.framesWritten());
+
+    Recorder full;
+    RecorderOptions options;
+    options.maxPageCount = 40;
+    options.commitFrames = 10;
+    ASSERT_TRUE(full.create(dir.file("full.radrec"), SessionInfo{}, options));
+    ASSERT_TRUE(full.addConfig(1, configJson(RadarConfig{}, 1), derivedJson(RadarConfig{})));
+    FrameWriterQueue queue(full, 1u << 20);
+    bool refused = false;
+    for (std::uint64_t seq = 0; seq < 100000 && !refused; ++seq)
+        refused = !queue.push(makeIfFrame(seq));
+    queue.finish();
+    EXPECT_TRUE(queue.failed());
+    EXPECT_NE(queue.error().find("disk is full"), std::string::npos) << queue.error();
 }
