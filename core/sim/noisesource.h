@@ -1,7 +1,8 @@
 #pragma once
-// Deterministic Gaussian noise: xoshiro256** seeded through splitmix64, Marsaglia's polar
-// method. The same seed gives the same numbers on every platform (no std:: distributions,
-// whose output is implementation-defined).
+// Deterministic Gaussian noise: xoshiro256** seeded through splitmix64, Gaussian numbers by
+// Marsaglia and Tsang's ziggurat (128 layers: one table look-up and compare for 99 % of the
+// numbers, the exact tail otherwise). The same seed gives the same numbers on every platform
+// (no std:: distributions, whose output is implementation-defined).
 
 #include <cstdint>
 
@@ -15,9 +16,10 @@ public:
     double gaussian(); // mean 0, variance 1
 
 private:
+    double gaussianSlow(std::int32_t hz, int iz);
+    double openUniform(); // (0, 1)
+
     std::uint64_t m_s[4]{};
-    double m_spare = 0;
-    bool m_hasSpare = false;
 };
 
 } // namespace radar::sim

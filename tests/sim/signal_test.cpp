@@ -3,6 +3,7 @@
 
 #include "geometry.h"
 #include "ifsynthesizer.h"
+#include "noisesource.h"
 #include "physics.h"
 #include "simtestsupport.h"
 
@@ -220,4 +221,30 @@ TEST(Signal, BrokenConfigurationGivesSilenceNotACrash)
     std::vector<std::int16_t> codes;
     sim.acquire(config, d, 0.0, sim.initialState(), codes);
     EXPECT_EQ(codes.size(), 64u);
+}
+
+TEST(NoiseSource, GaussianMomentsAndTails)
+{
+    NoiseSource noise(12345);
+    const int n = 400000;
+    double sum = 0, sumSq = 0, sum4 = 0;
+    int beyond2 = 0, beyond3 = 0, beyondTail = 0;
+    for (int i = 0; i < n; ++i) {
+        const double x = noise.gaussian();
+        sum += x;
+        sumSq += x * x;
+        sum4 += x * x * x * x;
+        beyond2 += std::abs(x) > 2.0;
+        beyond3 += std::abs(x) > 3.0;
+        beyondTail += std::abs(x) > 3.5; // the ziggurat's base strip / tail
+    }
+    EXPECT_NEAR(sum / n, 0.0, 0.01);
+    EXPECT_NEAR(sumSq / n, 1.0, 0.01);
+    EXPECT_NEAR(sum4 / n, 3.0, 0.1);                      // Gaussian kurtosis
+    EXPECT_NEAR(beyond2 / double(n), 0.0455, 0.002);
+    EXPECT_NEAR(beyond3 / double(n), 0.0027, 0.0004);
+    EXPECT_NEAR(beyondTail / double(n), 0.000465, 0.00015);
+    NoiseSource a(7), b(7);
+    for (int i = 0; i < 100; ++i)
+        EXPECT_EQ(a.gaussian(), b.gaussian());
 }
