@@ -1099,10 +1099,6 @@
         <translation>Poznámka přidána: %1</translation>
     </message>
     <message>
-        <source>Replay: start the workbench with --replay FILE; play/pause, speed and seeking need transport commands the server does not offer yet.</source>
-        <translation>Přehrávání: spusťte workbench s --replay SOUBOR; přehrát/pozastavit, rychlost a posun potřebují příkazy, které server zatím nenabízí.</translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation>&amp;Soubor</translation>
     </message>
@@ -1178,6 +1174,10 @@
         <source>The user guide (docs/user-guide.md) is not installed here.</source>
         <translation>Uživatelská příručka (docs/user-guide.md) zde není nainstalována.</translation>
     </message>
+    <message>
+        <source>Open a recording to replay it here.</source>
+        <translation>Otevřete záznam a přehrajte ho zde.</translation>
+    </message>
 </context>
 <context>
     <name>radar::workbench::Recording</name>
@@ -1196,6 +1196,33 @@
     <message>
         <source>Notes go into a recording; start recording first</source>
         <translation>Poznámky patří do záznamu; nejprve spusťte nahrávání</translation>
+    </message>
+</context>
+<context>
+    <name>radar::workbench::ReplayController</name>
+    <message>
+        <source>Cannot replay %1: %2</source>
+        <translation>Nelze přehrát %1: %2</translation>
+    </message>
+    <message>
+        <source>%1 holds no frames to replay</source>
+        <translation>%1 neobsahuje žádné snímky k přehrání</translation>
+    </message>
+    <message>
+        <source>Frame %1 refers to config_id %2, which the recording does not describe; skipped</source>
+        <translation>Snímek %1 odkazuje na config_id %2, který záznam nepopisuje; přeskočen</translation>
+    </message>
+    <message>
+        <source>frame %1 of %2</source>
+        <translation>snímek %1 z %2</translation>
+    </message>
+    <message>
+        <source>, paused</source>
+        <translation>, pozastaveno</translation>
+    </message>
+    <message>
+        <source>, at the end</source>
+        <translation>, na konci</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSlider>
 #include <QVBoxLayout>
 
@@ -162,10 +163,17 @@ void RecordingPanel::setRecordAvailable(bool available, const QString &why)
 
 void RecordingPanel::setReplayAvailable(bool available, const QString &why)
 {
-    for (QWidget *w : std::initializer_list<QWidget *>{m_open, m_play, m_speed, m_loop, m_timeline})
+    for (QWidget *w : std::initializer_list<QWidget *>{m_play, m_speed, m_loop, m_timeline})
         w->setEnabled(available);
-    if (!available && !why.isEmpty())
+    if (!why.isEmpty())
         m_position->setText(why);
+}
+
+void RecordingPanel::setPlaying(bool playing)
+{
+    const QSignalBlocker block(m_play);
+    m_play->setChecked(playing);
+    m_play->setText(playing ? tr("Pause") : tr("Play"));
 }
 
 void RecordingPanel::setReplayPosition(double fraction, const QString &text)

@@ -21,7 +21,9 @@ public:
 
     void setRecording(bool active, double seconds, quint64 frames);
     void setRecordAvailable(bool available, const QString &why = {});
+    // Play, speed, loop and timeline; Open stays available.
     void setReplayAvailable(bool available, const QString &why = {});
+    void setPlaying(bool playing);
     void setReplayPosition(double fraction, const QString &text);
     void setMessage(const QString &text, bool ok);
     QString fileName() const;

@@ -12,6 +12,7 @@ add_library(radar_workbench_lib STATIC
   mainwindowmenus.cpp
   options.cpp
   recording.cpp
+  replaycontroller.cpp
   session.cpp
   statusindicators.cpp
 )

@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include "recording.h"
+#include "replaycontroller.h"
 #include "session.h"
 #include "statusindicators.h"
 
@@ -163,10 +164,26 @@ void MainWindow::wireRecording()
         else
             m_recordingPanel->setMessage(error, false);
     });
-    // Replay controls need the replay backend's transport commands, which the server does
-    // not offer yet: a recording is replayed by starting with --replay FILE.
-    m_recordingPanel->setReplayAvailable(false, tr("Replay: start the workbench with --replay FILE; play/pause, speed and "
-                                                   "seeking need transport commands the server does not offer yet."));
+    ReplayController *replay = m_session->replay();
+    connect(m_recordingPanel, &widgets::RecordingPanel::openReplayRequested, this, [this, replay](const QString &path) {
+        QString error;
+        if (!m_session->openReplay(path, error)) {
+            m_recordingPanel->setMessage(error, false);
+            return;
+        }
+        m_status->setSource(m_session->sourceDescription());
+        m_recordingPanel->setReplayAvailable(true, replay->positionText());
+        m_recordingPanel->setPlaying(true);
+    });
+    connect(m_recordingPanel, &widgets::RecordingPanel::playRequested, replay, &ReplayController::setPlaying);
+    connect(m_recordingPanel, &widgets::RecordingPanel::speedChanged, replay, &ReplayController::setSpeed);
+    connect(m_recordingPanel, &widgets::RecordingPanel::loopChanged, replay, &ReplayController::setLoop);
+    connect(m_recordingPanel, &widgets::RecordingPanel::seekRequested, replay, &ReplayController::seek);
+    connect(replay, &ReplayController::progressed, m_recordingPanel, &widgets::RecordingPanel::setReplayPosition);
+    connect(replay, &ReplayController::failed, this, [this](const QString &text) { m_recordingPanel->setMessage(text, false); });
+    m_recordingPanel->setReplayAvailable(replay->isOpen(), replay->isOpen() ? replay->positionText()
+                                                                            : tr("Open a recording to replay it here."));
+    m_recordingPanel->setPlaying(replay->isOpen());
 }
 
 void MainWindow::connectionChanged()

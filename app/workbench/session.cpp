@@ -1,6 +1,7 @@
 #include "session.h"
 
 #include "recording.h"
+#include "replaycontroller.h"
 
 #include "radarserver.h"
 
@@ -26,6 +27,7 @@ QString defaultScene()
 Session::Session(QObject *parent)
     : QObject(parent)
     , m_recording(std::make_unique<Recording>())
+    , m_replay(std::make_unique<ReplayController>(&m_data))
 {
     m_client.setReconnectDelaysMs(1000, 8000);
     m_connection.setRetryDelays(1000, 8000);
@@ -56,21 +58,18 @@ bool Session::start(const Options &options, QString &error)
 {
     QString host = options.host;
     quint16 port = options.port;
-    if (options.source != Options::Source::Connect) {
+    if (options.source == Options::Source::Replay)
+        return openReplay(options.replayPath, error);
+    if (options.source == Options::Source::BuiltInSim) {
         server::ServerOptions so;
         so.host = "127.0.0.1";
         so.port = 0;
         so.quiet = true;
         so.fast = options.fast;
-        if (options.source == Options::Source::Replay) {
-            so.backend = "replay";
-            so.recordingPath = options.replayPath.toStdString();
-            m_source = tr("replay of %1").arg(QFileInfo(options.replayPath).fileName());
-        } else {
-            so.backend = "sim";
-            so.scenePath = (options.scenePath.isEmpty() ? defaultScene() : options.scenePath).toStdString();
-            m_source = so.scenePath.empty() ? tr("built-in simulator") : tr("built-in simulator, scene %1").arg(QFileInfo(QString::fromStdString(so.scenePath)).fileName());
-        }
+        so.backend = "sim";
+        so.scenePath = (options.scenePath.isEmpty() ? defaultScene() : options.scenePath).toStdString();
+        m_source = so.scenePath.empty() ? tr("built-in simulator")
+                                        : tr("built-in simulator, scene %1").arg(QFileInfo(QString::fromStdString(so.scenePath)).fileName());
         m_server = std::make_unique<server::RadarServer>(so);
         std::string why;
         if (!m_server->start(why)) {
@@ -86,6 +85,18 @@ bool Session::start(const Options &options, QString &error)
     // The client starts streaming (and asks for the configuration) as soon as it is connected.
     m_client.setStreaming(true);
     m_connection.connectTo(host, port, options.token);
+    return true;
+}
+
+bool Session::openReplay(const QString &path, QString &error)
+{
+    if (!m_replay->open(path, error))
+        return false;
+    if (m_connection.wanted())
+        m_connection.disconnectFrom();
+    m_data.resetCounters();
+    m_source = tr("replay of %1").arg(QFileInfo(path).fileName());
+    emit message(m_source);
     return true;
 }
 

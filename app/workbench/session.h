@@ -21,6 +21,7 @@ class RadarServer;
 namespace radar::workbench {
 
 class Recording;
+class ReplayController;
 
 class Session : public QObject {
     Q_OBJECT
@@ -37,6 +38,9 @@ public:
     widgets::ConnectionModel *connection() { return &m_connection; }
     client::RadarClient *client() { return &m_client; }
     Recording *recording() { return m_recording.get(); }
+    ReplayController *replay() { return m_replay.get(); }
+    // Leaves the live source and replays a recording instead.
+    bool openReplay(const QString &path, QString &error);
     bool embedded() const { return static_cast<bool>(m_server); }
     QString sourceDescription() const { return m_source; }
 
@@ -66,6 +70,7 @@ private:
     widgets::LiveData m_data;
     widgets::ConnectionModel m_connection;
     std::unique_ptr<Recording> m_recording;
+    std::unique_ptr<ReplayController> m_replay;
     std::optional<RadarConfig> m_serverConfig;
     quint32 m_serverConfigId = 0;
     bool m_applyPending = false;

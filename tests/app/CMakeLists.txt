@@ -5,6 +5,7 @@ if(TARGET radar_workbench_lib)
       cli_test.cpp
       endtoend_test.cpp
       options_test.cpp
+      recordreplay_test.cpp
     LIBS radar_workbench_lib Qt6::Test)
   # The command-line tests run the program itself.
   add_dependencies(app_tests radar-workbench)
