@@ -276,8 +276,8 @@ TEST(Acceptance, ReflectorSeenThroughGlassHiddenByBrick)
     const double glass = reflectorBehind("glass", glassDetected);
     const double brick = reflectorBehind("brick", brickDetected);
     EXPECT_TRUE(glassDetected);
-    EXPECT_LE(brick, glass - 5.0); // -8.3 dB against -2.7 dB
-    // 60 cm of brick: two faces crossed.
+    EXPECT_LE(brick, glass - 5.0); // the thesis' 60 cm brick wall, -8.3 dB, against glass's -2.7 dB
+    // Two brick walls in a row: the losses add.
     Scene s = test::emptyScene();
     s.walls.push_back({{3.0, -5.0}, {3.0, 5.0}, "brick", {0.0, 3.0}});
     s.walls.push_back({{3.6, -5.0}, {3.6, 5.0}, "brick", {0.0, 3.0}});
