@@ -192,7 +192,7 @@ void CommandHandler::addSystem()
                 all += (all.empty() ? "" : ",") + h;
             c.sendLine(all);
             return ScpiError{};
-        }, nullptr, Guard::None, true);
+        }, nullptr);
     add("SYSTem:AUTHenticate", nullptr, [this](Connection &c, const ProgramUnit &u) {
             if (auto e = protocol::expectCount(u, 1); e.failed())
                 return e;
