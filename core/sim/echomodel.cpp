@@ -209,6 +209,11 @@ void EchoModel::multipathEchoes(const std::vector<Surface> &surfaces, const Pose
 void EchoModel::echoes(const SensorState &state, double tS, const MaterialFactors &f, std::vector<Echo> &out) const
 {
     out.clear();
+    const double numbers[] = {state.x, state.y, state.z, state.headingDeg, state.panDeg, state.tiltDeg, state.sweeperDeg,
+                              state.stageM, tS};
+    for (double v : numbers)
+        if (!std::isfinite(v))
+            return; // a sensor nowhere sees nothing (and no NaN reaches the ADC)
     const Pose p = pose(state);
     std::vector<Surface> local;
     const std::vector<Surface> *surfaces = &m_surfaces;

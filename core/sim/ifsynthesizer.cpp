@@ -105,7 +105,9 @@ void IfSynthesizer::digitise(const std::vector<double> &signal, double noiseFloo
     const double sigma = std::sqrt(variance) * kAdcFullScaleCode;
     codes.resize(signal.size());
     for (std::size_t n = 0; n < signal.size(); ++n) {
-        const double v = std::nearbyint(signal[n] * kAdcFullScaleCode + sigma * noise.gaussian());
+        double v = std::nearbyint(signal[n] * kAdcFullScaleCode + sigma * noise.gaussian());
+        if (std::isnan(v))
+            v = 0.0;
         codes[n] = static_cast<std::int16_t>(std::clamp(v, -static_cast<double>(kAdcFullScaleCode), kAdcFullScaleCode - 1.0));
     }
 }

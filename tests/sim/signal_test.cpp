@@ -248,3 +248,19 @@ TEST(NoiseSource, GaussianMomentsAndTails)
     for (int i = 0; i < 100; ++i)
         EXPECT_EQ(a.gaussian(), b.gaussian());
 }
+
+TEST(Signal, NonFiniteSensorStateGivesNoiseOnly)
+{
+    const RadarConfig config;
+    const DerivedParams d = derive(config);
+    Scene s = test::emptyScene();
+    s.reflectors.push_back(test::reflectorAt(3.0, 0.0));
+    Simulator sim(s);
+    SensorState st = sim.initialState();
+    st.panDeg = std::nan("");
+    std::vector<std::int16_t> codes;
+    sim.acquire(config, d, 0.0, st, codes);
+    ASSERT_EQ(codes.size(), 288u);
+    EXPECT_LT(*std::max_element(codes.begin(), codes.end()), 40); // noise of a few codes only
+    EXPECT_TRUE(sim.visibleEchoes(config, d, 0.0, st).empty());
+}
