@@ -2,6 +2,72 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="cs_CZ">
 <context>
+    <name>QObject</name>
+    <message>
+        <source>no answer from %1:%2 within %3 ms</source>
+        <translation>žádná odpověď od %1:%2 do %3 ms</translation>
+    </message>
+    <message>
+        <source>connecting to %1:%2</source>
+        <translation>připojuji se k %1:%2</translation>
+    </message>
+    <message>
+        <source>*IDN? failed: %1</source>
+        <translation>*IDN? selhalo: %1</translation>
+    </message>
+    <message>
+        <source>%1:%2 is not a Lambda radar server (*IDN? answered "%3")</source>
+        <translation>%1:%2 není radarový server Lambda (*IDN? odpověděl „%3“)</translation>
+    </message>
+    <message>
+        <source>authentication failed: %1</source>
+        <translation>ověření selhalo: %1</translation>
+    </message>
+    <message>
+        <source>connected to %1</source>
+        <translation>připojeno k %1</translation>
+    </message>
+    <message>
+        <source>connection lost: %1</source>
+        <translation>spojení ztraceno: %1</translation>
+    </message>
+    <message>
+        <source>cannot connect to %1:%2: %3</source>
+        <translation>nelze se připojit k %1:%2: %3</translation>
+    </message>
+    <message>
+        <source>the server closed the connection</source>
+        <translation>server ukončil spojení</translation>
+    </message>
+    <message>
+        <source>malformed block from the server</source>
+        <translation>poškozený blok od serveru</translation>
+    </message>
+    <message>
+        <source>unexpected answer "%1"</source>
+        <translation>neočekávaná odpověď „%1“</translation>
+    </message>
+</context>
+<context>
+    <name>radar::client::RadarClient</name>
+    <message>
+        <source>disconnected</source>
+        <translation>odpojeno</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>nepřipojeno</translation>
+    </message>
+    <message>
+        <source>the server's configuration is not a JSON object with config_id</source>
+        <translation>konfigurace serveru není objekt JSON s config_id</translation>
+    </message>
+    <message>
+        <source>another connection holds the lock</source>
+        <translation>zámek drží jiné spojení</translation>
+    </message>
+</context>
+<context>
     <name>radar::widgets::ColorMap</name>
     <message>
         <source>Viridis</source>
@@ -19,15 +85,15 @@
 <context>
     <name>radar::widgets::ConnectionModel</name>
     <message>
-        <source>Address &quot;%1&quot; is not HOST:PORT, e.g. 127.0.0.1:5025</source>
+        <source>Address "%1" is not HOST:PORT, e.g. 127.0.0.1:5025</source>
         <translation>Adresa „%1“ není ve tvaru HOST:PORT, např. 127.0.0.1:5025</translation>
     </message>
     <message>
-        <source>Port &quot;%1&quot; is not allowed; use a number 1-65535</source>
+        <source>Port "%1" is not allowed; use a number 1-65535</source>
         <translation>Port „%1“ není přípustný; použijte číslo 1–65535</translation>
     </message>
     <message>
-        <source>Host &quot;%1&quot; is not a host name or address (IPv6 goes in brackets: [::1]:5025)</source>
+        <source>Host "%1" is not a host name or address (IPv6 goes in brackets: [::1]:5025)</source>
         <translation>„%1“ není název ani adresa počítače (IPv6 patří do hranatých závorek: [::1]:5025)</translation>
     </message>
     <message>
@@ -287,7 +353,7 @@
         <translation>Výchozí</translation>
     </message>
     <message>
-        <source>The protocol&apos;s defaults, the thesis&apos; best combination</source>
+        <source>The protocol's defaults, the thesis' best combination</source>
         <translation>Výchozí hodnoty protokolu, nejlepší kombinace z diplomové práce</translation>
     </message>
     <message>
@@ -459,7 +525,7 @@
         <translation>Pravděpodobnost falešného poplachu CFAR, např. 1e-4</translation>
     </message>
     <message>
-        <source>false-alarm probability &quot;%1&quot; is not a number; use e.g. 1e-4</source>
+        <source>false-alarm probability "%1" is not a number; use e.g. 1e-4</source>
         <translation>pravděpodobnost falešného poplachu „%1“ není číslo; zadejte např. 1e-4</translation>
     </message>
     <message>
@@ -555,7 +621,7 @@
         <translation>Exportovat…</translation>
     </message>
     <message>
-        <source>Put the preset&apos;s values into the fields; Apply sends them</source>
+        <source>Put the preset's values into the fields; Apply sends them</source>
         <translation>Vloží hodnoty předvolby do polí; Použít je odešle</translation>
     </message>
     <message>
@@ -639,7 +705,7 @@
         <translation>Název předvolby:</translation>
     </message>
     <message>
-        <source>Preset &quot;%1&quot; saved in %2</source>
+        <source>Preset "%1" saved in %2</source>
         <translation>Předvolba „%1“ uložena do %2</translation>
     </message>
     <message>
@@ -682,7 +748,7 @@
         <translation>Rychlé snímky (poloviční záznam)</translation>
     </message>
     <message>
-        <source>Preset name &quot;%1&quot; is not allowed; use 1-64 letters, digits, spaces, &apos;.&apos;, &apos;+&apos;, &apos;-&apos; or &apos;_&apos;, starting with a letter or digit</source>
+        <source>Preset name "%1" is not allowed; use 1-64 letters, digits, spaces, '.', '+', '-' or '_', starting with a letter or digit</source>
         <translation>Název předvolby „%1“ není přípustný; použijte 1–64 písmen, číslic, mezer, „.“, „+“, „-“ nebo „_“, na začátku písmeno nebo číslici</translation>
     </message>
     <message>
@@ -998,16 +1064,8 @@
         <translation>Zmrazit vodopád (snímky se dál počítají a zpracovávají)</translation>
     </message>
     <message>
-        <source>From</source>
-        <translation>Od</translation>
-    </message>
-    <message>
         <source>to</source>
         <translation>do</translation>
-    </message>
-    <message>
-        <source>History</source>
-        <translation>Historie</translation>
     </message>
     <message>
         <source>Move the mouse over the waterfall for range, time and level.</source>

@@ -76,7 +76,8 @@ void ConnectionPanel::connectClicked()
 void ConnectionPanel::modelChanged()
 {
     const LinkState s = m_model->state();
-    m_state->setText(m_model->stateText());
+    // Connected needs no reason: the server's identity is shown below.
+    m_state->setText(s == LinkState::Connected ? ConnectionModel::stateName(s) : m_model->stateText());
     const bool bad = s == LinkState::Lost || s == LinkState::Refused || s == LinkState::AuthFailed || s == LinkState::Incompatible;
     m_state->setStyleSheet(bad ? QStringLiteral("color: #b00000;") : (s == LinkState::Connected ? QStringLiteral("color: #006000;") : QString()));
     m_disconnect->setEnabled(m_model->wanted());

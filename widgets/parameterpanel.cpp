@@ -259,7 +259,8 @@ QWidget *ParameterPanel::buildPresets()
     rows->addLayout(row);
     m_presetBox = new QComboBox(box);
     m_presetBox->setToolTip(tr("Presets: built-in ones first, then yours"));
-    m_presetBox->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+    m_presetBox->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_presetBox->setMinimumContentsLength(12);
     auto *load = new QPushButton(tr("Load"), box);
     auto *save = new QPushButton(tr("Save..."), box);
     auto *import = new QPushButton(tr("Import..."), box);

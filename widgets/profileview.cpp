@@ -50,19 +50,25 @@ ProfileView::ProfileView(LiveData *data, QWidget *parent)
     auto *resetHolds = new QPushButton(tr("Reset holds"), this);
     m_average->setChecked(true);
 
-    auto *controls = new QHBoxLayout;
-    controls->addWidget(m_scale);
-    controls->addWidget(m_average);
-    controls->addWidget(m_tau);
-    controls->addWidget(m_peak);
-    controls->addWidget(m_decay);
-    controls->addWidget(m_min);
-    controls->addWidget(resetHolds);
-    controls->addWidget(new QLabel(tr("Ref"), this));
-    controls->addWidget(m_reference);
-    controls->addWidget(new QLabel(tr("Range"), this));
-    controls->addWidget(m_dynamicRange);
-    controls->addStretch(1);
+    // Two rows, so the plots do not force a wide window.
+    auto *controls = new QVBoxLayout;
+    auto *traces = new QHBoxLayout;
+    auto *levels = new QHBoxLayout;
+    controls->addLayout(traces);
+    controls->addLayout(levels);
+    traces->addWidget(m_average);
+    traces->addWidget(m_tau);
+    traces->addWidget(m_peak);
+    traces->addWidget(m_decay);
+    traces->addWidget(m_min);
+    traces->addWidget(resetHolds);
+    traces->addStretch(1);
+    levels->addWidget(m_scale);
+    levels->addWidget(new QLabel(tr("Ref"), this));
+    levels->addWidget(m_reference);
+    levels->addWidget(new QLabel(tr("Range"), this));
+    levels->addWidget(m_dynamicRange);
+    levels->addStretch(1);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addLayout(controls);

@@ -48,11 +48,9 @@ WaterfallView::WaterfallView(LiveData *data, QWidget *parent)
     auto *controls = new QHBoxLayout;
     controls->addWidget(m_colorMap);
     controls->addWidget(m_shared);
-    controls->addWidget(new QLabel(tr("From"), this));
     controls->addWidget(m_low);
     controls->addWidget(new QLabel(tr("to"), this));
     controls->addWidget(m_high);
-    controls->addWidget(new QLabel(tr("History"), this));
     controls->addWidget(m_history);
     controls->addWidget(m_pause);
     controls->addStretch(1);

@@ -28,7 +28,8 @@ target_link_libraries(radar-workbench PRIVATE radar_workbench_lib)
 radar_set_warnings(radar-workbench)
 
 # English source strings; Czech complete. `cmake --build . --target radar-workbench_lupdate` is
-# not used: run `lupdate widgets app/workbench -ts translations/workbench_cs.ts` from the top.
+# not used: run `/usr/lib/qt6/bin/lupdate -locations none -no-obsolete widgets app/workbench
+# driver/client -ts translations/workbench_cs.ts` from the top (the client's messages are shown too).
 set(RADAR_TS_FILES ${PROJECT_SOURCE_DIR}/translations/workbench_cs.ts)
 qt6_add_lrelease(radar-workbench TS_FILES ${RADAR_TS_FILES} QM_FILES_OUTPUT_VARIABLE RADAR_QM_FILES)
 qt_add_resources(radar-workbench "workbench_translations" PREFIX "/i18n" BASE ${CMAKE_CURRENT_BINARY_DIR} FILES ${RADAR_QM_FILES})

@@ -96,7 +96,9 @@ void MainWindow::buildDocks()
     auto *scroll = new QScrollArea(this);
     scroll->setWidget(m_parameters);
     scroll->setWidgetResizable(true);
-    scroll->setMinimumWidth(m_parameters->sizeHint().width() + 24);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    // Narrow enough for a 1366-pixel laptop screen; the fields shrink, the panel scrolls.
+    scroll->setMinimumWidth(std::min(m_parameters->sizeHint().width() + 24, 380));
     m_ifPlot = new widgets::IfPlot(m_session->data(), this);
     m_devices = new widgets::DevicesPanel(this);
     m_recordingPanel = new widgets::RecordingPanel(this);
@@ -107,7 +109,7 @@ void MainWindow::buildDocks()
     recordingScroll->setWidget(m_recordingPanel);
     recordingScroll->setWidgetResizable(true);
     // Wide enough that no control is cut off; only the height scrolls.
-    const int rightWidth = std::max(m_devices->sizeHint().width(), m_recordingPanel->sizeHint().width()) + 24;
+    const int rightWidth = std::min(std::max(m_devices->sizeHint().width(), m_recordingPanel->sizeHint().width()) + 24, 340);
     devicesScroll->setMinimumWidth(rightWidth);
     recordingScroll->setMinimumWidth(rightWidth);
     m_ifPlot->setMinimumWidth(rightWidth);
