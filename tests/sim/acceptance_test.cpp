@@ -166,9 +166,8 @@ struct Procedure {
 };
 
 // Thesis 6.2.1: reflector at 5 m, sample across the beam at 3 m, 10 acquisitions averaged.
-Procedure materialsProcedure(const Scene &bench, const std::string &material)
+Procedure materialsProcedure(const Scene &bench, const std::string &material, const RadarConfig &config = {})
 {
-    const RadarConfig config;
     const DerivedParams d = derive(config);
     Simulator sim(bench);
     SensorState air = sim.initialState();
@@ -203,6 +202,28 @@ TEST(Acceptance, MaterialsProcedureGivesBackTheTable)
         const Procedure p = materialsProcedure(bench, name);
         EXPECT_NEAR(p.transmittanceDb, m.transmittanceDb, 0.5) << name;
         EXPECT_NEAR(p.reflectivityDb, m.reflectivityDb, 0.5) << name;
+    }
+}
+
+TEST(Acceptance, MaterialsProcedureHoldsForOtherConfigurations)
+{
+    // The calibration is per configuration: 5 ramps (the thesis' beam measurement), a Hann
+    // window with padding, a narrower sweep.
+    Scene bench;
+    std::string error;
+    ASSERT_TRUE(loadSceneFile(test::sharedScene("materials-bench.json"), bench, error)) << error;
+    RadarConfig fiveRamps, hann, narrow;
+    fiveRamps.adc.samples = 480;
+    hann.processing.window = WindowKind::Hann;
+    hann.processing.padding = 2;
+    narrow.dds.bandwidthHz = 150.0e6;
+    narrow.adc.samples = 300;
+    for (const RadarConfig &config : {fiveRamps, hann, narrow}) {
+        for (const char *name : {"glass", "brick", "paper"}) {
+            const Procedure p = materialsProcedure(bench, name, config);
+            EXPECT_NEAR(p.transmittanceDb, bench.materials.at(name).transmittanceDb, 0.5) << name;
+            EXPECT_NEAR(p.reflectivityDb, bench.materials.at(name).reflectivityDb, 0.5) << name;
+        }
     }
 }
 
