@@ -614,11 +614,11 @@
     </message>
     <message>
         <source>Import...</source>
-        <translation>Importovat…</translation>
+        <translation>Import…</translation>
     </message>
     <message>
         <source>Export...</source>
-        <translation>Exportovat…</translation>
+        <translation>Export…</translation>
     </message>
     <message>
         <source>Put the preset's values into the fields; Apply sends them</source>
