@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -32,6 +33,7 @@ constexpr std::size_t kMaxMovers = 200;
 constexpr std::size_t kMaxPathPoints = 1000;
 constexpr std::size_t kMaxWaypoints = 100000;
 constexpr std::size_t kMaxMaterials = 200;
+constexpr std::uintmax_t kMaxFileBytes = 64u << 20;
 
 const json *find(const json &object, const char *key)
 {
@@ -336,6 +338,17 @@ bool parseSceneText(const std::string &text, Scene &out, std::string &error)
 
 bool loadSceneFile(const std::string &path, Scene &out, std::string &error)
 {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        error = path + ": is a directory, not a scene file";
+        return false;
+    }
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxFileBytes) {
+        error = path + ": the file has " + std::to_string(size) + " bytes; a scene file may have at most " +
+                std::to_string(kMaxFileBytes);
+        return false;
+    }
     std::ifstream file(path, std::ios::binary);
     if (!file) {
         error = path + ": cannot open the scene file (missing or unreadable)";

@@ -236,6 +236,9 @@ TEST(SceneParse, FileErrorsNameTheFile)
     EXPECT_NE(error.find("/nonexistent/scene.json"), std::string::npos) << error;
     EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
 
+    EXPECT_FALSE(loadSceneFile(RADAR_BINARY_DIR, out, error));
+    EXPECT_NE(error.find("is a directory"), std::string::npos) << error;
+
     const std::string path = std::string(RADAR_BINARY_DIR) + "/sim-bad-scene.json";
     std::ofstream(path) << R"({"format": "radar-scene/1", "name": "x", "walls": [{"from": [0,0], "to": [1,0], "material": "brik"}]})";
     EXPECT_FALSE(loadSceneFile(path, out, error));
