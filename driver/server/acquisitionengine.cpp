@@ -211,6 +211,20 @@ bool AcquisitionEngine::applyPendingConfig(RadarConfig &config, DerivedParams &d
     return true;
 }
 
+void AcquisitionEngine::adoptRecorded(Capture &capture, RadarConfig &config, DerivedParams &derived, std::uint32_t &id)
+{
+    const RadarConfig &recorded = *capture.context.recordedConfig;
+    if (!(recorded == config)) {
+        std::lock_guard lock(m_mutex);
+        m_config = recorded;
+        id = ++m_configId;
+        config = recorded;
+        derived = derive(recorded);
+    }
+    capture.config = config;
+    capture.configId = id;
+}
+
 AcquireContext AcquisitionEngine::makeContext(double tS) const
 {
     AcquireContext c;
@@ -263,9 +277,19 @@ void AcquisitionEngine::acquisitionLoop()
         capture->context = makeContext(std::chrono::duration<double>(start - m_epoch).count());
         std::string error;
         if (!m_backend->acquire(capture->context, capture->codes, error)) {
+            // No frame rather than a made-up one; the seq it had stays unused (a gap clients see).
             setError("acquisition failed: " + error);
-            capture->codes.assign(static_cast<std::size_t>(config.adc.samples), 0);
+            {
+                std::lock_guard lock(m_bufferMutex);
+                m_free.push_back(std::move(capture));
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            continue;
         }
+        if (capture->context.recordedConfig)
+            adoptRecorded(*capture, config, derived, id);
+        if (capture->context.recordedTimeNs)
+            capture->tNs = *capture->context.recordedTimeNs;
         ++m_acquired;
         // Next start one module frame period after this one; a late start does not try to catch up.
         auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(derived.framePeriodS));

@@ -71,6 +71,7 @@ private:
     bool waitForWork();
     bool applyPendingConfig(RadarConfig &config, DerivedParams &derived, std::uint32_t &id);
     AcquireContext makeContext(double tS) const;
+    void adoptRecorded(Capture &capture, RadarConfig &config, DerivedParams &derived, std::uint32_t &id);
     void setError(const std::string &error);
 
     std::unique_ptr<Backend> m_backend;

@@ -3,6 +3,9 @@
 #include "fakebackend.h"
 #include "simbackend.h"
 #include "spidevbackend.h"
+#ifdef RADAR_HAVE_RECORDING
+#include "replaybackend.h"
+#endif
 
 namespace radar::server {
 
@@ -30,10 +33,14 @@ std::unique_ptr<Backend> makeBackend(const BackendOptions &options, std::string 
         return std::make_unique<SpidevBackend>(std::make_unique<LinuxSpiDevice>(options.spiDevice),
                                                std::make_unique<LinuxSpiDevice>(adcDevice(options.spiDevice)));
     if (options.kind == "replay") {
+#ifdef RADAR_HAVE_RECORDING
+        return std::make_unique<ReplayBackend>(options.recordingPath, options.fast);
+#else
         error = "backend replay is not available in this build (it needs core/recording's replay source)";
         return nullptr;
+#endif
     }
-    error = "unknown backend \"" + options.kind + "\"; use sim, spidev or fake";
+    error = "unknown backend \"" + options.kind + "\"; use sim, spidev, replay or fake";
     return nullptr;
 }
 

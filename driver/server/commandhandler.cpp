@@ -140,6 +140,8 @@ void CommandHandler::addCommon()
             if (auto e = protocol::expectCount(u, 0); e.failed())
                 return e;
             m_engine.setContinuous(false);
+            if (m_engine.backend().fixedConfiguration())
+                return ScpiError{};
             return m_engine.setConfig(RadarConfig{});
         }, Guard::Config);
     add("*CLS", nullptr, [](Connection &c, const ProgramUnit &u) {
@@ -241,6 +243,8 @@ void CommandHandler::addSystem()
 
 ScpiError CommandHandler::changeConfig(const std::function<ScpiError(RadarConfig &)> &change)
 {
+    if (m_engine.backend().fixedConfiguration())
+        return {SettingsConflict, "backend " + m_engine.backend().model() + " serves the recording's own configuration; it cannot be changed"};
     RadarConfig next = m_engine.config();
     if (ScpiError e = change(next); e.failed())
         return e;
@@ -348,7 +352,10 @@ void CommandHandler::addConfig()
             int i = 0;
             if (auto e = protocol::readChoice(u.params[0], "CONF:PRES", kPresets, i); e.failed())
                 return e;
-            return m_engine.setConfig(RadarConfig{});
+            return changeConfig([](RadarConfig &c) {
+                c = RadarConfig{};
+                return ScpiError{};
+            });
         }, Guard::Config);
     add("CONFigure:ALL", [this](Connection &c, const ProgramUnit &u) {
             if (auto e = protocol::expectCount(u, 0); e.failed())

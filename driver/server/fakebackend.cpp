@@ -10,7 +10,7 @@ bool FakeBackend::configure(const RadarConfig &config, const DerivedParams &deri
     return true;
 }
 
-bool FakeBackend::acquire(const AcquireContext &context, std::vector<std::int16_t> &codes, std::string &)
+bool FakeBackend::acquire(AcquireContext &context, std::vector<std::int16_t> &codes, std::string &)
 {
     std::lock_guard lock(m_mutex);
     m_tones.generate(m_config, m_derived, context.stageM, codes);

@@ -15,7 +15,7 @@ public:
     std::string serial() const override { return "FAKE0001"; }
     bool open(std::string &) override { return true; }
     bool configure(const RadarConfig &config, const DerivedParams &derived, std::string &error) override;
-    bool acquire(const AcquireContext &context, std::vector<std::int16_t> &codes, std::string &error) override;
+    bool acquire(AcquireContext &context, std::vector<std::int16_t> &codes, std::string &error) override;
     bool hasMotion() const override { return true; }
 
     void setTargets(std::vector<ToneTarget> targets);

@@ -15,13 +15,15 @@
 namespace {
 
 const char *kUsage =
-    "usage: lambda-radard [--backend sim|spidev|fake] [--scene FILE] [--listen HOST:PORT]\n"
+    "usage: lambda-radard [--backend sim|spidev|replay|fake] [--scene FILE] [--recording FILE]\n"
+    "                     [--listen HOST:PORT]\n"
     "                     [--token-file FILE] [--fast] [--spi-device DEV] [--quiet]\n"
     "  --backend B       front end: sim (simulator, default), spidev (Orion over Linux spidev),\n"
-    "                    fake (closed-form tones, for tests)\n"
+    "                    replay (a recording, needs --recording), fake (closed-form tones, for tests)\n"
     "  --scene FILE      sim: scene JSON (default resources/scenes/default.json, else built-in)\n"
     "  --listen H:P      listen address (default 127.0.0.1:5025; port 0 picks a free port)\n"
     "  --token-file F    require SYSTem:AUTHenticate \"<first line of F>\" on every connection\n"
+    "  --recording FILE  replay: the recording to serve (looped, with its own configuration)\n"
     "  --fast            acquire as fast as possible instead of the module's pace\n"
     "  --spi-device DEV  spidev: the DDS device (default /dev/spidev1.0; the ADC is DEV's .1)\n"
     "  --quiet           no log lines on stderr\n"
@@ -77,7 +79,7 @@ int main(int argc, char **argv)
             if (!value(options.backend))
                 return usageError("--backend needs a value (sim, spidev or fake)");
             if (options.backend != "sim" && options.backend != "spidev" && options.backend != "fake" && options.backend != "replay")
-                return usageError("unknown backend \"" + options.backend + "\"; use sim, spidev or fake");
+                return usageError("unknown backend \"" + options.backend + "\"; use sim, spidev, replay or fake");
         } else if (a == "--scene") {
             if (!value(options.scenePath))
                 return usageError("--scene needs a file name");
@@ -106,6 +108,10 @@ int main(int argc, char **argv)
     }
     if (!options.scenePath.empty() && options.backend != "sim")
         return usageError("--scene only applies to --backend sim");
+    if (options.backend == "replay" && options.recordingPath.empty())
+        return usageError("--backend replay needs --recording FILE");
+    if (!options.recordingPath.empty() && options.backend != "replay")
+        return usageError("--recording only applies to --backend replay");
 
     // Block the signals in every thread; main waits for them synchronously.
     sigset_t set;

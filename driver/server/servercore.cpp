@@ -128,6 +128,7 @@ bool ServerCore::start(std::string &error)
     bo.scenePath = m_options.scenePath;
     bo.recordingPath = m_options.recordingPath;
     bo.spiDevice = m_options.spiDevice;
+    bo.fast = m_options.fast;
 #ifdef RADAR_SOURCE_DIR_DEFAULT
     bo.sourceDir = RADAR_SOURCE_DIR_DEFAULT;
 #endif

@@ -85,7 +85,7 @@ bool SimBackend::configure(const RadarConfig &config, const DerivedParams &deriv
     return true;
 }
 
-bool SimBackend::acquire(const AcquireContext &context, std::vector<std::int16_t> &codes, std::string &)
+bool SimBackend::acquire(AcquireContext &context, std::vector<std::int16_t> &codes, std::string &)
 {
     std::lock_guard lock(m_mutex);
     sim::SensorState state = m_impl->base;
@@ -237,7 +237,7 @@ bool SimBackend::configure(const RadarConfig &config, const DerivedParams &deriv
     return true;
 }
 
-bool SimBackend::acquire(const AcquireContext &context, std::vector<std::int16_t> &codes, std::string &)
+bool SimBackend::acquire(AcquireContext &context, std::vector<std::int16_t> &codes, std::string &)
 {
     std::lock_guard lock(m_mutex);
     m_impl->tones.generate(m_impl->config, m_impl->derived, context.stageM, codes);

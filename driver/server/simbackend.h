@@ -21,7 +21,7 @@ public:
     std::string serial() const override { return "SIM0001"; }
     bool open(std::string &error) override;
     bool configure(const RadarConfig &config, const DerivedParams &derived, std::string &error) override;
-    bool acquire(const AcquireContext &context, std::vector<std::int16_t> &codes, std::string &error) override;
+    bool acquire(AcquireContext &context, std::vector<std::int16_t> &codes, std::string &error) override;
     bool hasMotion() const override { return true; }
     SimulationControl *simulation() override { return this; }
     std::optional<Pose> drivenPose(double tS) const override;

@@ -31,7 +31,7 @@ bool SpidevBackend::configure(const RadarConfig &config, const DerivedParams &de
     return true;
 }
 
-bool SpidevBackend::acquire(const AcquireContext &, std::vector<std::int16_t> &codes, std::string &error)
+bool SpidevBackend::acquire(AcquireContext &, std::vector<std::int16_t> &codes, std::string &error)
 {
     // Each measurement is a fresh modulation cycle with sampling synchronised to it (thesis 4.3.4).
     if (!write(orion::Restart, 1, error))

@@ -16,7 +16,7 @@ public:
     std::string model() const override { return "Lambda-SPIDEV"; }
     bool open(std::string &error) override;
     bool configure(const RadarConfig &config, const DerivedParams &derived, std::string &error) override;
-    bool acquire(const AcquireContext &context, std::vector<std::int16_t> &codes, std::string &error) override;
+    bool acquire(AcquireContext &context, std::vector<std::int16_t> &codes, std::string &error) override;
     bool needsPacing() const override { return false; } // the ADC read itself takes the capture time
 
 private:

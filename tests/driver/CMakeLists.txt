@@ -4,6 +4,10 @@ radar_add_test_suite(driver_tests
   SOURCES protocoltests.cpp servertests.cpp stresstests.cpp spidevtests.cpp programtests.cpp testserver.cpp
   LIBS radar_driver radar_syncclient radar_protocol radar_core nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(driver_tests PROPERTIES AUTOMOC OFF)
+if(TARGET radar_recording)
+  target_sources(driver_tests PRIVATE replaytests.cpp)
+  target_link_libraries(driver_tests PRIVATE radar_recording)
+endif()
 add_dependencies(driver_tests lambda-radard)
 
 if(TARGET radar_client)

@@ -32,7 +32,11 @@ std::vector<FramedMessage> frameAll(MessageFramer &f, const std::string &data)
 std::string block(const std::string &bytes)
 {
     std::string len = std::to_string(bytes.size());
-    return "#" + std::to_string(len.size()) + len + bytes;
+    std::string out = "#";
+    out += static_cast<char>('0' + len.size());
+    out += len;
+    out += bytes;
+    return out;
 }
 
 } // namespace
@@ -277,7 +281,7 @@ TEST(ErrorQueue, OrderOverflowAndFormat)
     EXPECT_EQ(q.count(), 1u);
     EXPECT_EQ(q.popLine(), "-222,\"Data out of range; says \"\"why\"\"\"");
     for (int i = 0; i < 40; ++i)
-        q.push(-100 - i, "e" + std::to_string(i));
+        q.push(-100 - i, std::string(1, 'e').append(std::to_string(i)));
     EXPECT_EQ(q.count(), ErrorQueue::kCapacity);
     EXPECT_EQ(q.popLine(), "-100,\"e0\"") << "oldest first";
     for (std::size_t i = 1; i + 1 < ErrorQueue::kCapacity; ++i)

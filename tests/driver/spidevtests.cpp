@@ -117,7 +117,8 @@ TEST(Spidev, AcquisitionRestartsTheSweepAndDecimatesByTheDivider)
     ASSERT_TRUE(backend.configure(config, derive(config), error));
     ddsRaw->transfers.clear();
     std::vector<std::int16_t> codes;
-    ASSERT_TRUE(backend.acquire({}, codes, error)) << error;
+    AcquireContext context;
+    ASSERT_TRUE(backend.acquire(context, codes, error)) << error;
     auto w = ddsRaw->writes();
     ASSERT_EQ(w.size(), 1u);
     EXPECT_EQ(w[0], (orion::RegisterWrite{orion::Restart, 1u})) << "each acquisition is a fresh modulation cycle";
