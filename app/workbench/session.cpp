@@ -160,6 +160,7 @@ void Session::onFailed(const QString &command, int code, const QString &text)
         return;
     }
     if (upper.startsWith(QLatin1String("PTU")) || upper.startsWith(QLatin1String("SWE")) || upper.startsWith(QLatin1String("STAG"))) {
+        m_deviceFailed = true;
         emit deviceCommandFinished(false, sentence);
         return;
     }
@@ -180,9 +181,13 @@ void Session::apply(const RadarConfig &config)
 
 void Session::sendDeviceCommand(const QString &scpi)
 {
+    m_deviceFailed = false;
     m_client.sendCommand(scpi);
-    // The protocol answers commands only with errors: ask *OPC? so success is known too.
+    // The protocol answers commands only with errors: ask *OPC? (which also waits for the
+    // motion) so success is known too. Answers come in order, so a failure is known by then.
     m_client.query(QStringLiteral("*OPC?"), [this, scpi](bool ok, const QByteArray &, const QString &error) {
+        if (m_deviceFailed)
+            return;
         if (ok)
             emit deviceCommandFinished(true, tr("done: %1").arg(scpi));
         else if (!error.isEmpty())

@@ -142,3 +142,25 @@ TEST(EndToEnd, LosingTheServerShowsABannerAndRetries)
     EXPECT_TRUE(session.connection()->wanted());
     session.stop();
 }
+
+TEST(EndToEnd, DeviceCommandsMoveThePanTiltOrSayWhyNot)
+{
+    Session session;
+    QString error;
+    ASSERT_TRUE(session.start(Options{}, error)) << error.toStdString();
+    ASSERT_TRUE(waitFor([&] { return session.data()->framesIngested() > 2; }, 15000));
+    QSignalSpy finished(&session, &Session::deviceCommandFinished);
+    session.sendDeviceCommand("PTU:PAN 1000");
+    ASSERT_TRUE(finished.wait(10000));
+    EXPECT_FALSE(finished.at(0).at(0).toBool());
+    EXPECT_TRUE(finished.at(0).at(1).toString().contains("-222")) << finished.at(0).at(1).toString().toStdString();
+    QTest::qWait(200);
+    EXPECT_EQ(finished.count(), 1); // no "done" after the failure
+    session.sendDeviceCommand("PTU:PAN 12.5");
+    ASSERT_TRUE(finished.wait(15000));
+    EXPECT_TRUE(finished.at(1).at(0).toBool()) << finished.at(1).at(1).toString().toStdString();
+    // *OPC? waited for the motion: frames from now on carry the new pan angle.
+    ASSERT_TRUE(waitFor([&] { return std::abs(session.data()->newestFrame().panDeg - 12.5f) < 0.01f; }, 5000))
+        << session.data()->newestFrame().panDeg;
+    session.stop();
+}
