@@ -244,3 +244,30 @@ TEST(SimBackend, SceneCommandsAndDeterministicSeed)
     command(c, "SIM:SENS 0,0,1.3,0");
     EXPECT_EQ(query(c, "SIM:DRIV?"), "0");
 }
+
+TEST(SimBackend, DriveFollowsTheTrajectoryAndStampsItsPose)
+{
+    server::ServerOptions o;
+    o.backend = "sim";
+    o.scenePath = std::string(RADAR_SOURCE_DIR) + "/resources/scenes/corridor-drive.json";
+    o.fast = true;
+    TestServer s(o);
+    ASSERT_TRUE(s.started);
+    auto c = s.connect();
+    EXPECT_EQ(query(c, "SIM:SCEN?"), "corridor-drive");
+    Frame still = fetch(c, "MEAS:IF?");
+    EXPECT_FALSE(still.pose.known()) << "no POSE and no drive: unknown";
+    command(c, "SIM:DRIV ON");
+    EXPECT_EQ(query(c, "SIM:DRIV?"), "1");
+    Frame a = fetch(c, "MEAS:IF?");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    Frame b = fetch(c, "MEAS:IF?");
+    ASSERT_TRUE(a.pose.known());
+    // The corridor drive goes from x = 1 to x = 26 m along y = 1.25 in 50 s (0.5 m/s).
+    EXPECT_NEAR(a.pose.y, 1.25f, 1e-3f);
+    EXPECT_GE(a.pose.x, 1.0f);
+    EXPECT_GT(b.pose.x, a.pose.x) << "the pose follows the drive in real time";
+    EXPECT_NEAR(b.pose.x - a.pose.x, 0.5 * static_cast<double>(b.tNs - a.tNs) * 1e-9, 0.05);
+    command(c, "SIM:DRIV OFF");
+    EXPECT_EQ(query(c, "SIM:DRIV?"), "0");
+}
