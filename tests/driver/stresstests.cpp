@@ -207,8 +207,11 @@ TEST(ServerStress, RingHoldsAtLeast1024FramesForLateFetches)
     while (now.seq < first.seq + 1100)
         now = fetch(c, "FETC:IF? " + std::to_string(now.seq));
     command(c, "INIT:CONT OFF");
+    now = fetch(c, "MEAS:IF?"); // with continuous acquisition off, this is the newest frame for good
     Frame old = fetch(c, "FETC:IF? " + std::to_string(now.seq - 1024));
-    EXPECT_EQ(old.seq, now.seq - 1023) << "a frame 1024 acquisitions back is still held";
+    EXPECT_EQ(old.seq, now.seq - 1023) << "a frame 1023 acquisitions back is still held";
+    Frame older = fetch(c, "FETC:IF? " + std::to_string(now.seq - 1030));
+    EXPECT_EQ(older.seq, now.seq - 1023) << "the ring holds exactly 1024: older ones are gone";
     Frame oldest = fetch(c, "FETC:IF? 0");
     EXPECT_GT(oldest.seq, first.seq) << "the oldest ones left the ring: the gap shows in seq";
 }
