@@ -51,17 +51,18 @@ inline CellBox beamBox(const BeamShape &b, double res)
     return {int(std::floor(x0 / res)), int(std::floor(y0 / res)), int(std::floor(x1 / res)), int(std::floor(y1 / res))};
 }
 
-// Calls op(index, range, dirX, dirY) once for every cell whose centre lies in the beam, with
+// Calls op(index, range, dirX, dirY) (floats) once for every cell whose centre lies in the beam, with
 // the cell's range and the unit vector from the sensor to its centre. The grid must contain
 // beamBox(b, grid.resolution()).
-template <typename Op>
-void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op)
+// rowEnd() is called after each grid row (the engine flushes its batched updates there).
+template <typename Op, typename RowEnd>
+void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op, RowEnd &&rowEnd)
 {
     const double res = grid.resolution();
     const auto c = b.corners();
     const double ux = std::cos(b.headingRad), uy = std::sin(b.headingRad);
-    const double invK = 1.0 / b.lineFactor();
-    const double rEnd2 = b.rEnd * b.rEnd;
+    const float invK = static_cast<float>(1.0 / b.lineFactor());
+    const float rEnd2 = static_cast<float>(b.rEnd * b.rEnd);
     const CellBox box = beamBox(b, res);
     for (int cy = box.y0; cy <= box.y1; ++cy) {
         const double yc = (cy + 0.5) * res;
@@ -83,16 +84,20 @@ void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op)
             continue;
         const int i0 = std::max(box.x0, int(std::ceil(xmin / res - 0.5)));
         const int i1 = std::min(box.x1, int(std::floor(xmax / res - 0.5)));
-        const double dy = yc - b.sy;
+        // Single precision inside the row: offsets from the sensor are small, and float sqrt
+        // and division cost half of double's on the hot path.
+        const float dy = static_cast<float>(yc - b.sy);
+        const float dy2 = dy * dy, dyAlong = dy * static_cast<float>(uy);
+        const float fux = static_cast<float>(ux), fres = static_cast<float>(res);
+        float dx = static_cast<float>((i0 + 0.5) * res - b.sx);
         std::size_t index = grid.index(i0, cy);
-        for (int cx = i0; cx <= i1; ++cx, ++index) {
-            const double dx = (cx + 0.5) * res - b.sx;
-            const double along = dx * ux + dy * uy;
-            if (along <= 0)
+        for (int cx = i0; cx <= i1; ++cx, ++index, dx += fres) {
+            const float along = dx * fux + dyAlong;
+            if (along <= 0.0f)
                 continue;
-            const double d2 = dx * dx + dy * dy;
-            const double dist = std::sqrt(d2);
-            double r;
+            const float d2 = dx * dx + dy2;
+            const float dist = std::sqrt(d2);
+            float r;
             if (b.exactArc) {
                 if (d2 > rEnd2)
                     continue;
@@ -100,9 +105,17 @@ void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op)
             } else {
                 r = along * invK;
             }
-            op(index, r, dx / dist, dy / dist);
+            const float inv = 1.0f / dist;
+            op(index, r, dx * inv, dy * inv);
         }
+        rowEnd();
     }
+}
+
+template <typename Op>
+void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op)
+{
+    forEachBeamCell(grid, b, op, [] {});
 }
 
 } // namespace radar::mapping

@@ -42,3 +42,37 @@ inline double fastExp2(double y)
 inline double fastPow(double x, double w) { return fastExp2(w * fastLog2(x)); }
 
 } // namespace radar::mapping
+
+namespace radar::mapping {
+
+// Single-precision, branch-free versions for the engine's batched update loop (written so the
+// compiler can vectorise it): relative error of fastPowF below 2e-6 for x in (0, 8], w in [0, 1].
+inline float fastLog2F(float x)
+{
+    // Exponent and mantissa split around sqrt(1/2) with integer arithmetic (no branch), so
+    // that m lies in [sqrt(1/2), sqrt(2)) and t below 0.172.
+    const std::int32_t i = std::bit_cast<std::int32_t>(x);
+    const std::int32_t e = (i - 0x3f3504f3) >> 23;
+    const float m = std::bit_cast<float>(i - static_cast<std::int32_t>(static_cast<std::uint32_t>(e) << 23));
+    const float t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
+    // 2/ln2 (t + t^3/3 + t^5/5 + t^7/7)
+    const float s = t * (2.88539008f + t2 * (0.961796694f + t2 * (0.577078016f + t2 * 0.412198583f)));
+    return static_cast<float>(e) + s;
+}
+
+inline float fastExp2F(float y)
+{
+    // Round to nearest by the 1.5 * 2^23 trick (valid for |y| < 2^22), no branch.
+    const float r = (y + 12582912.0f) - 12582912.0f;
+    const float f = (y - r) * 0.693147181f; // |f| <= ln2 / 2
+    const float f2 = f * f;
+    // e^f to f^6, evaluated in pairs (Estrin) to shorten the dependency chain.
+    const float a = 1.0f + f, b = 0.5f + f * (1.0f / 6), c = (1.0f / 24) + f * (1.0f / 120), d = 1.0f / 720;
+    const float p = a + f2 * (b + f2 * (c + f2 * d));
+    const std::int32_t n = static_cast<std::int32_t>(r);
+    return p * std::bit_cast<float>(static_cast<std::int32_t>(static_cast<std::uint32_t>(n + 127) << 23));
+}
+
+inline float fastPowF(float x, float w) { return fastExp2F(w * fastLog2F(x)); }
+
+} // namespace radar::mapping

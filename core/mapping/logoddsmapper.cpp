@@ -20,10 +20,10 @@ void LogOddsMapper::update(const ProfileInterpreter &profile, const BeamShape &b
     std::uint16_t *seen = m_grid.scanned().data();
     const float *lo = profile.logOdds().data();
     const int entries = profile.entries();
-    const double r0 = profile.rStart(), invStep = 1.0 / profile.step();
+    const float r0 = static_cast<float>(profile.rStart()), invStep = static_cast<float>(1.0 / profile.step());
     const float lMin = m_lMin, lMax = m_lMax;
-    forEachBeamCell(m_grid, beam, [&](std::size_t c, double r, double, double) {
-        const int k = static_cast<int>((r - r0) * invStep + 0.5);
+    forEachBeamCell(m_grid, beam, [&](std::size_t c, float r, float, float) {
+        const int k = static_cast<int>((r - r0) * invStep + 0.5f);
         if (k < 0 || k >= entries)
             return;
         const float l = L[c] + lo[k];

@@ -21,7 +21,8 @@ std::optional<Algorithm> parseAlgorithm(std::string_view name)
 std::string_view toString(Algorithm a) { return a == Algorithm::Radar ? "radar" : "logodds"; }
 
 Mapper::Mapper(const MappingParams &params, unsigned gridLayers, float initialOccupancy)
-    : m_params(params), m_grid(params.resolutionM, params.tileCells, gridLayers, initialOccupancy), m_interpreter(params)
+    : m_params(params), m_grid(params.resolutionM, params.tileCells, gridLayers, initialOccupancy),
+      m_interpreter(params, gridLayers != MapGrid::All)
 {
 }
 

@@ -24,7 +24,10 @@ double rangeWeight(const MappingParams &p, double r)
     return (p.rangeMaxM - rc) / p.rangeMaxM * (rf - 1.0) / rf + 1.0 / rf;
 }
 
-ProfileInterpreter::ProfileInterpreter(const MappingParams &params) : m_p(params) {}
+ProfileInterpreter::ProfileInterpreter(const MappingParams &params, bool withLogOdds)
+    : m_p(params), m_withLogOdds(withLogOdds)
+{
+}
 
 void ProfileInterpreter::interpret(std::span<const float> db, double binM)
 {
@@ -89,7 +92,7 @@ void ProfileInterpreter::buildTable(int first, int last, double binM)
     m_pMF.resize(count);
     m_amp.resize(count);
     m_rangeW.resize(count);
-    m_logOdds.resize(count);
+    m_logOdds.resize(m_withLogOdds ? count : 0);
     for (int k = 0; k < count; ++k) {
         const double r = m_r0 + k * m_step;
         const double f = r / binM;
@@ -102,7 +105,8 @@ void ProfileInterpreter::buildTable(int first, int last, double binM)
         m_pMF[k] = static_cast<float>(pMF);
         m_amp[k] = static_cast<float>(m_sharp[i] + t * (m_sharp[j] - m_sharp[i]));
         m_rangeW[k] = static_cast<float>(rangeWeight(m_p, r));
-        m_logOdds[k] = static_cast<float>(std::log(pMO / pMF));
+        if (m_withLogOdds)
+            m_logOdds[k] = static_cast<float>(std::log(pMO / pMF));
     }
 }
 

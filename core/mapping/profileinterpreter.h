@@ -25,7 +25,8 @@ double rangeWeight(const MappingParams &p, double r);
 
 class ProfileInterpreter {
 public:
-    explicit ProfileInterpreter(const MappingParams &params);
+    // withLogOdds: also fill logOdds() (the baseline's; costs a log per entry).
+    explicit ProfileInterpreter(const MappingParams &params, bool withLogOdds = true);
 
     // Interprets one profile; the tables below are valid until the next call.
     void interpret(std::span<const float> db, double binM);
@@ -52,6 +53,7 @@ private:
     void buildTable(int first, int last, double binM);
 
     MappingParams m_p;
+    bool m_withLogOdds = true;
     std::vector<float> m_sharp;
     std::vector<float> m_valid;
     std::vector<int> m_before;

@@ -22,10 +22,24 @@ private:
     struct DirectionSplit {
         int firstBin = 0;
         int boundaries = 0;
-        std::array<double, 4> bx{}, by{}; // unit vectors along the bin boundaries
+        std::array<float, 4> bx{}, by{}; // unit vectors along the bin boundaries
     };
     DirectionSplit splitDirections(const BeamShape &beam) const;
 
+    // The Bayes update of eq. 5.6 is batched per grid row: gathered first, then computed in
+    // one dependency-free loop the compiler vectorises, then scattered back.
+    struct Batch {
+        std::vector<std::uint32_t> index;
+        std::vector<float> p, pMO, pMF, w, range, pMin;
+        std::size_t size = 0;
+    };
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+    // Eight lanes where the CPU has AVX2, four (SSE2) elsewhere; chosen once at load time.
+    __attribute__((target_clones("avx2", "default")))
+#endif
+    void flush(float *occupancy);
+
+    Batch m_batch;
     std::vector<float> m_pMinTable; // p_min by the number of scanned bins
     int m_bins;
     double m_binRad;

@@ -21,7 +21,7 @@ std::vector<Visit> visits(const BeamShape &b, double res, MapGrid &g)
 {
     g.ensure(beamBox(b, res));
     std::vector<Visit> out;
-    forEachBeamCell(g, b, [&](std::size_t i, double r, double dx, double dy) { out.push_back({i, r, dx, dy}); });
+    forEachBeamCell(g, b, [&](std::size_t i, float r, float dx, float dy) { out.push_back({i, r, dx, dy}); });
     return out;
 }
 
@@ -59,10 +59,10 @@ TEST(BeamIteration, EachCellOnceWithTheRangeOfItsLine)
             const int col = int(x.index % g.width()) + g.originX(), row = int(x.index / g.width()) + g.originY();
             const double cx = (col + 0.5) * 0.05 - b.sx, cy = (row + 0.5) * 0.05 - b.sy;
             const double along = cx * ux + cy * uy, across = -cx * uy + cy * ux;
-            EXPECT_NEAR(x.r, along / b.lineFactor(), 1e-9);
-            EXPECT_LE(std::abs(across), along * b.halfWidthRad + 1e-9); // inside the swept triangle
-            EXPECT_NEAR(std::hypot(x.dx, x.dy), 1.0, 1e-12);
-            EXPECT_LE(x.r, b.rEnd + 1e-9);
+            EXPECT_NEAR(x.r, along / b.lineFactor(), 1e-4); // single precision
+            EXPECT_LE(std::abs(across), along * b.halfWidthRad + 1e-5); // inside the swept triangle
+            EXPECT_NEAR(std::hypot(x.dx, x.dy), 1.0, 1e-6);
+            EXPECT_LE(x.r, b.rEnd + 1e-4);
         }
         EXPECT_EQ(unique.size(), v.size()) << heading;
         // The covered area is the triangle's: L^2 tan(alpha) with L = rEnd sin h / h, tan alpha = h.
@@ -79,9 +79,9 @@ TEST(BeamIteration, ExactArcCoversTheCircularSector)
     std::set<std::size_t> unique;
     for (const Visit &x : v) {
         unique.insert(x.index);
-        EXPECT_LE(x.r, b.rEnd + 1e-9);
+        EXPECT_LE(x.r, b.rEnd + 1e-4);
         const double off = std::remainder(std::atan2(x.dy, x.dx) - b.headingRad, 2 * std::numbers::pi);
-        EXPECT_LE(std::abs(off), b.halfWidthRad + 1e-9);
+        EXPECT_LE(std::abs(off), b.halfWidthRad + 1e-5);
     }
     EXPECT_EQ(unique.size(), v.size());
     const double sector = b.halfWidthRad * b.rEnd * b.rEnd; // (2h / 2) r^2

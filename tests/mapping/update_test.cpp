@@ -53,6 +53,11 @@ TEST(FastMath, MatchesStdPowOverTheUpdateRange)
         for (double w = 0.0; w <= 1.0; w += 0.037)
             worst = std::max(worst, std::abs(fastPow(x, w) / std::pow(x, w) - 1.0));
     EXPECT_LT(worst, 1e-7);
+    double worstF = 0;
+    for (double x = 0.05; x < 8.0; x *= 1.013)
+        for (double w = 0.0; w <= 1.0; w += 0.037)
+            worstF = std::max(worstF, std::abs(double(fastPowF(float(x), float(w))) / std::pow(x, w) - 1.0));
+    EXPECT_LT(worstF, 2e-6);
     EXPECT_NEAR(fastLog2(0.001), std::log2(0.001), 1e-8);
     EXPECT_NEAR(fastExp2(-9.3), std::exp2(-9.3), 1e-12);
 }
