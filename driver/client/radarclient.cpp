@@ -91,7 +91,8 @@ public:
     bool streaming = false;
     int depth = 8;
     int fetchesOut = 0;
-    bool haveSeq = false;
+    bool haveSeq = false;     // a frame was delivered since connectToServer()
+    bool synced = false;      // this connection's first (newest) frame arrived
     quint64 lastSeq = 0;      // last frame delivered
     quint64 nextAfter = 0;    // after_seq of the next fetch to send
     quint64 received = 0, missed = 0;
@@ -295,23 +296,20 @@ public:
     }
 
     // ---- streaming ----
+    // Each (re)connection starts with the newest frame, then pipelines FETC:IF? <after_seq>.
     void startStreaming()
     {
         if (state != RadarClient::State::Connected)
             return;
         send(QStringLiteral("INIT:CONT ON"), false, commandDone(QStringLiteral("INIT:CONT ON")));
         fetchesOut = 0;
-        if (!haveSeq) {
-            sendFetch(true);
-        } else {
-            nextAfter = lastSeq;
-            topUp();
-        }
+        synced = false;
+        sendFetch(true);
     }
 
     void topUp()
     {
-        while (streaming && state == RadarClient::State::Connected && haveSeq && fetchesOut < depth)
+        while (streaming && state == RadarClient::State::Connected && synced && fetchesOut < depth)
             sendFetch(false);
     }
 
@@ -326,8 +324,14 @@ public:
             if (!ok) {
                 if (code != -230 && code != -100)
                     emit q->commandFailed(QStringLiteral("FETC:IF?"), code, error);
-                if (streaming && code == -230)
-                    newest || !haveSeq ? sendFetch(true) : topUp();
+                // -230: nothing acquired for 2 s. Once every fetch in flight has timed out, start
+                // again from the last frame, so after_seq never runs ahead of the server.
+                if (streaming && code == -230 && fetchesOut == 0) {
+                    if (!synced)
+                        return sendFetch(true);
+                    nextAfter = lastSeq;
+                    topUp();
+                }
                 return;
             }
             onFrame(answer, newest);
@@ -335,7 +339,7 @@ public:
         });
     }
 
-    void onFrame(const QByteArray &bytes, bool first)
+    void onFrame(const QByteArray &bytes, bool newest)
     {
         radar::Frame frame;
         std::string error;
@@ -344,18 +348,25 @@ public:
             emit q->commandFailed(QStringLiteral("FETC:IF?"), -100, QString::fromStdString("bad frame: " + error));
             return;
         }
+        bool resync = newest && !synced;
+        synced = true;
+        if (haveSeq && frame.seq == lastSeq && resync) {
+            nextAfter = lastSeq; // the newest is the one we have (streaming was off): go on from it
+            return;
+        }
         if (haveSeq && frame.seq <= lastSeq) {
-            if (!first)
+            if (!resync)
                 return; // a duplicate answer of a pipelined fetch after a gap
-            // The newest frame is older than ours: the server restarted and counts from 1 again.
-        } else if (haveSeq && frame.seq > lastSeq + 1 && !first) {
+            // The newest frame is older than the last one we had: the server restarted and
+            // counts from 1 again. Nothing to count as missed.
+        } else if (haveSeq && frame.seq > lastSeq + 1) {
             quint64 gapCount = frame.seq - lastSeq - 1;
             missed += gapCount;
             emit q->gap(gapCount);
         }
         haveSeq = true;
         lastSeq = frame.seq;
-        if (nextAfter < lastSeq)
+        if (resync || nextAfter < lastSeq)
             nextAfter = lastSeq;
         ++received;
         batch.push_back(std::move(frame));
@@ -510,10 +521,9 @@ void RadarClient::requestLock()
 {
     query(QStringLiteral("SYST:LOCK:REQ?"), [this](bool ok, const QByteArray &answer, const QString &error) {
         bool held = ok && answer.trimmed() == "1";
+        Q_UNUSED(error); // a failed query was reported through commandFailed already
         if (ok && !held)
             emit commandFailed(QStringLiteral("SYST:LOCK:REQ?"), -203, tr("another connection holds the lock"));
-        else if (!ok)
-            Q_UNUSED(error);
         if (held != d->lockHeld) {
             d->lockHeld = held;
             emit lockChanged(held);

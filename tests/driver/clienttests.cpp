@@ -282,3 +282,38 @@ TEST_F(ClientTest, WrongTokenIsAuthFailedRightTokenConnects)
     ASSERT_TRUE(waitConnected(good));
     EXPECT_TRUE(waitFor([&] { return configs.count() == 1; })) << "authenticated queries work";
 }
+
+TEST_F(ClientTest, StreamingResumesAfterTheServerRestarts)
+{
+    uint16_t port;
+    auto o = fakeOptions(false);
+    o.quiet = true;
+    {
+        TestServer probe;
+        port = probe.srv->port();
+    }
+    o.port = port;
+    auto first = std::make_unique<server::RadarServer>(o);
+    std::string error;
+    ASSERT_TRUE(first->start(error)) << error;
+    RadarClient c;
+    c.setReconnectDelaysMs(50, 200);
+    std::vector<std::uint64_t> seqs;
+    QObject::connect(&c, &RadarClient::framesArrived, [&](const std::vector<Frame> &frames) {
+        for (const auto &f : frames)
+            seqs.push_back(f.seq);
+    });
+    c.connectToServer("127.0.0.1", port);
+    c.setStreaming(true);
+    ASSERT_TRUE(waitFor([&] { return seqs.size() >= 30; }, 10000));
+    first.reset(); // the server goes away; a new one counts seq from 1 again
+    ASSERT_TRUE(waitFor([&] { return c.state() == RadarClient::State::Lost; }));
+    std::size_t before = seqs.size();
+    server::RadarServer second(o);
+    ASSERT_TRUE(second.start(error)) << error;
+    ASSERT_TRUE(waitFor([&] { return seqs.size() >= before + 30; }, 10000)) << "streaming resumed after the reconnect";
+    EXPECT_LT(seqs[before], seqs[before - 1]) << "the new server's seqs";
+    EXPECT_EQ(c.framesMissed(), 0u) << "a restart is not a gap";
+    for (std::size_t i = before + 1; i < seqs.size(); ++i)
+        ASSERT_EQ(seqs[i], seqs[i - 1] + 1);
+}
