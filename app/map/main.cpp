@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 
 #include "radar/version.h"
@@ -47,9 +48,23 @@ bool evaluate(const mapapp::MapOptions &o, const mapping::MapSnapshot &snapshot)
     return true;
 }
 
+// The output folder must exist before the (possibly long) mapping starts.
+bool outputWritable(const std::string &prefix)
+{
+    const std::filesystem::path dir = std::filesystem::path(prefix).parent_path();
+    std::error_code ec;
+    if (!dir.empty() && !std::filesystem::is_directory(dir, ec)) {
+        std::cerr << "radar-map: the output folder " << dir.string() << " does not exist\n";
+        return false;
+    }
+    return true;
+}
+
 int run(const mapapp::MapOptions &o)
 {
     const auto start = std::chrono::steady_clock::now();
+    if (!outputWritable(o.out))
+        return 1;
     auto mapper = mapping::makeMapper(o.algorithm, o.params);
     mapapp::InputStats stats;
     std::string error;

@@ -48,10 +48,8 @@ bool loadRadarConfig(const std::string &path, RadarConfig &out, std::string &err
 bool mapScene(const std::string &path, const std::string &radarConfigPath, double rateHz, bool perRamp, mapping::Mapper &mapper, InputStats &stats, std::string &error)
 {
     sim::Scene scene;
-    if (!sim::loadSceneFile(path, scene, error)) {
-        error = path + ": " + error;
-        return false;
-    }
+    if (!sim::loadSceneFile(path, scene, error))
+        return false; // the error names the file
     sim::Simulator simulator(scene);
     if (!simulator.hasTrajectory()) {
         error = path + ": the scene has no trajectory to drive (scene.md \"trajectory\")";

@@ -6,5 +6,9 @@ radar_add_test_suite(mapping_tests
     output_test.cpp
     params_test.cpp
     quality_test.cpp
+    radarmap_test.cpp
     update_test.cpp
   LIBS radar_mapping ZLIB::ZLIB Threads::Threads)
+if(TARGET radar-map)
+  add_dependencies(mapping_tests radar-map)
+endif()
