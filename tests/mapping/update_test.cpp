@@ -232,19 +232,22 @@ TEST(Mapper, ReadersSeeWholeMeasurementsWhileTheEngineUpdates)
     std::vector<Measurement> ms;
     for (const SensorPose &p : straightDrive(0, -5, 0, 5, 0.0, 200))
         ms.push_back(prof.measure(p));
-    std::atomic<bool> done{false};
+    std::atomic<bool> done{false}, started{false};
     int snapshots = 0;
     bool consistent = true;
     std::thread reader([&] {
         std::uint64_t last = 0;
-        while (!done.load()) {
+        do {
             const MapSnapshot s = mapper->snapshot();
             consistent = consistent && s.trajectory.size() == s.measurements && s.version >= last
                          && s.occupancy.size() == s.cells() && s.directions.size() == s.cells();
             last = s.version;
             ++snapshots;
-        }
+            started = true;
+        } while (!done.load());
     });
+    while (!started.load())
+        std::this_thread::yield();
     std::string error;
     for (const Measurement &m : ms)
         ASSERT_TRUE(mapper->integrate(m, error));
