@@ -1,6 +1,7 @@
 // The mapping engine at 5 cm cells with a 25 m range: measurements per second (goal: at least
 // 2,000 on one core), against two baselines measured in the same run - a plain pass over the
-// same beam cells (the iteration alone, one add per cell) and the log-odds Bayes filter.
+// same beam cells (the iteration alone, one add per cell) and the log-odds Bayes filter. The
+// main case keeps every beam alive to 25 m (worst case); the *Room cases show a hall drive.
 
 #include "beamiterator.h"
 #include "idealprofile.h"
@@ -48,6 +49,35 @@ const std::vector<Measurement> &measurements()
     return ms;
 }
 
+// A typical indoor drive: a 14 m x 9 m hall (the entrance-hall scene's outline) driven along
+// with the sensor facing the far wall; beams end at the wall, as they do in rooms.
+const std::vector<Measurement> &roomMeasurements()
+{
+    static const std::vector<Measurement> ms = [] {
+        GroundTruth truth;
+        const double c[5][2] = {{0, 0}, {14, 0}, {14, 9}, {0, 9}, {0, 0}};
+        for (int i = 0; i < 4; ++i) {
+            Surface s;
+            s.ax = c[i][0];
+            s.ay = c[i][1];
+            s.bx = c[i + 1][0];
+            s.by = c[i + 1][1];
+            s.transmittanceDb = -8.3;
+            truth.push_back(s);
+        }
+        IdealProfileOptions o;
+        o.jitterDb = 2.0;
+        IdealProfiler prof(truth, o);
+        std::vector<Measurement> out;
+        for (int i = 0; i < 256; ++i) {
+            const double t = i / 25.6;
+            out.push_back(prof.measure({2.0 + t, 1.5, 1.0, 90.0 + 30.0 * std::sin(2 * std::numbers::pi * t / 4.0)}));
+        }
+        return out;
+    }();
+    return ms;
+}
+
 MappingParams params(bool exact)
 {
     MappingParams p;
@@ -57,9 +87,9 @@ MappingParams params(bool exact)
     return p;
 }
 
-void mapAll(benchmark::State &state, Algorithm algorithm, bool exact)
+void mapAll(benchmark::State &state, Algorithm algorithm, bool exact, bool room = false)
 {
-    const auto &ms = measurements();
+    const auto &ms = room ? roomMeasurements() : measurements();
     auto mapper = makeMapper(algorithm, params(exact));
     std::string error;
     for (const Measurement &m : ms) // warm up: the grid has grown to the drive's extent
@@ -76,6 +106,8 @@ void mapAll(benchmark::State &state, Algorithm algorithm, bool exact)
 void BM_MapRadarLine(benchmark::State &state) { mapAll(state, Algorithm::Radar, false); }
 void BM_MapRadarExactArc(benchmark::State &state) { mapAll(state, Algorithm::Radar, true); }
 void BM_MapLogOdds(benchmark::State &state) { mapAll(state, Algorithm::LogOdds, false); }
+void BM_MapRadarRoom(benchmark::State &state) { mapAll(state, Algorithm::Radar, false, true); }
+void BM_MapLogOddsRoom(benchmark::State &state) { mapAll(state, Algorithm::LogOdds, false, true); }
 
 // The baseline: the same beam's cells visited with one add each and no interpretation.
 void BM_PlainGridPass(benchmark::State &state)
@@ -114,3 +146,5 @@ BENCHMARK(BM_PlainGridPass)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MapLogOdds)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MapRadarLine)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MapRadarExactArc)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MapLogOddsRoom)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MapRadarRoom)->Unit(benchmark::kMicrosecond);
