@@ -14,6 +14,7 @@ add_executable(scpi_fuzzer
   ${_driver}/server/commandmeasure.cpp
   ${_driver}/server/fakebackend.cpp
   ${_driver}/server/framering.cpp
+  ${_driver}/server/motionaxis.cpp
   ${_driver}/server/motiondevices.cpp
   ${_driver}/server/tonegenerator.cpp
 )

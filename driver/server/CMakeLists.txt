@@ -7,6 +7,7 @@ add_library(radar_driver STATIC
   fakebackend.cpp
   framering.cpp
   linuxspidevice.cpp
+  motionaxis.cpp
   motiondevices.cpp
   orionregisters.cpp
   radarserver.cpp

@@ -6,6 +6,7 @@
 #include "derivedparams.h"
 #include "frame.h"
 #include "radarconfig.h"
+#include "simulationcontrol.h"
 
 #include <cstdint>
 #include <memory>
@@ -29,8 +30,6 @@ struct AcquireContext {
     std::optional<std::uint64_t> recordedTimeNs;
 };
 
-class SimulationControl;
-
 class Backend {
 public:
     virtual ~Backend() = default;
@@ -52,20 +51,6 @@ public:
     virtual bool fixedConfiguration() const { return false; }
     // Sensor pose the backend itself knows (simulated drive), else nullopt.
     virtual std::optional<Pose> drivenPose(double /*tS*/) const { return std::nullopt; }
-};
-
-// SIMulation:* commands (sim backend only). Thread-safe: called from the network thread while
-// the acquisition thread acquires.
-class SimulationControl {
-public:
-    virtual ~SimulationControl() = default;
-    virtual bool setSceneText(const std::string &json, std::string &error) = 0;
-    virtual std::string sceneName() const = 0;
-    virtual void setSensor(double x, double y, double z, double headingDeg) = 0;
-    virtual bool setSample(const std::optional<std::string> &material, std::string &error) = 0;
-    virtual bool setDrive(bool on, double nowS, std::string &error) = 0;
-    virtual bool drive() const = 0;
-    virtual void setSeed(std::uint64_t seed) = 0;
 };
 
 struct BackendOptions {

@@ -4,28 +4,12 @@
 // command and *OPC? has something to wait for. Positions are functions of time (seconds since
 // the server started); the class is thread-safe.
 
+#include "motionaxis.h"
+
 #include <mutex>
 #include <optional>
 
 namespace radar::server {
-
-class MotionAxis {
-public:
-    MotionAxis(double speed, double min, double max) : m_speed(speed), m_min(min), m_max(max) {}
-    double position(double tS) const;
-    void moveTo(double target, double tS);
-    void place(double position, double tS) { m_from = m_target = position; m_startS = m_finishS = tS; }
-    double target() const { return m_target; }
-    double finishTime() const { return m_finishS; }
-    double min() const { return m_min; }
-    double max() const { return m_max; }
-
-private:
-    double m_speed;
-    double m_min, m_max;
-    double m_from = 0, m_target = 0;
-    double m_startS = 0, m_finishS = 0;
-};
 
 struct MotionSnapshot {
     double panDeg = 0, tiltDeg = 0, sweeperDeg = 0, stageM = 0;
