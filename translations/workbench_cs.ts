@@ -1321,6 +1321,10 @@
         <source>done: %1</source>
         <translation>hotovo: %1</translation>
     </message>
+    <message>
+        <source>the radar runs config_id %1 but kept its own value of %2</source>
+        <translation>radar běží s config_id %1, ale ponechal si vlastní hodnotu %2</translation>
+    </message>
 </context>
 <context>
     <name>radar::workbench::StatusIndicators</name>

@@ -5,6 +5,10 @@
 
 #include "radarserver.h"
 
+#include "configjson.h"
+
+#include <nlohmann/json.hpp>
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
@@ -144,7 +148,19 @@ void Session::onConfig(const RadarConfig &config, quint32 configId, const Derive
     m_serverConfigId = configId;
     if (m_applyPending) {
         m_applyPending = false;
-        emit applyFinished(true, tr("the radar runs it as config_id %1").arg(configId));
+        // The server may take a command and still run something else (a setting it does not
+        // have): say which fields did not arrive instead of claiming success.
+        const nlohmann::json asked = toJson(m_applyRequested), runs = toJson(config);
+        QStringList kept;
+        for (auto it = asked.begin(); it != asked.end(); ++it)
+            if (it.key() != "step" && runs.value(it.key(), nlohmann::json()) != it.value())
+                kept << QString::fromStdString(it.key());
+        if (kept.isEmpty())
+            emit applyFinished(true, tr("the radar runs it as config_id %1").arg(configId));
+        else
+            emit applyFinished(false, tr("the radar runs config_id %1 but kept its own value of %2")
+                                          .arg(configId)
+                                          .arg(kept.join(QStringLiteral(", "))));
     }
     if (changed)
         emit serverConfigChanged(config, configId, derived);
@@ -176,6 +192,7 @@ void Session::onFrames(const std::vector<Frame> &frames)
 void Session::apply(const RadarConfig &config)
 {
     m_applyPending = true;
+    m_applyRequested = config;
     m_client.applyConfig(config);
 }
 

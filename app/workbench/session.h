@@ -74,6 +74,7 @@ private:
     std::optional<RadarConfig> m_serverConfig;
     quint32 m_serverConfigId = 0;
     bool m_applyPending = false;
+    RadarConfig m_applyRequested;
     bool m_deviceFailed = false;
     QString m_source;
 };

@@ -164,3 +164,25 @@ TEST(EndToEnd, DeviceCommandsMoveThePanTiltOrSayWhyNot)
         << session.data()->newestFrame().panDeg;
     session.stop();
 }
+
+TEST(EndToEnd, ASettingTheRadarDidNotTakeIsNamed)
+{
+    Session session;
+    QString error;
+    ASSERT_TRUE(session.start(Options{}, error)) << error.toStdString();
+    ASSERT_TRUE(waitFor([&] { return session.serverConfig().has_value(); }, 15000));
+    RadarConfig c = *session.serverConfig();
+    c.processing.padding = 2;
+    c.detector.guardCells = 4; // not among the commands the client sends today
+    QSignalSpy applied(&session, &Session::applyFinished);
+    session.apply(c);
+    ASSERT_TRUE(applied.count() > 0 || applied.wait(10000));
+    const bool ok = applied.at(0).at(0).toBool();
+    const QString text = applied.at(0).at(1).toString();
+    // Either the whole configuration arrived, or the answer names exactly what did not.
+    EXPECT_EQ(ok, *session.serverConfig() == c) << text.toStdString();
+    if (!ok)
+        EXPECT_TRUE(text.contains("kept its own value") && text.contains("guard_cells")) << text.toStdString();
+    EXPECT_EQ(session.serverConfig()->processing.padding, 2);
+    session.stop();
+}
