@@ -1,9 +1,14 @@
-// radar-map end to end (cli.md): a simulated scene drive to YAML + PGM + PNG, and the exit
-// codes of bad usage and runtime failures.
+// radar-map end to end (cli.md): a simulated scene drive and a recording of the same drive to
+// YAML + PGM + PNG, and the exit codes of bad usage and runtime failures.
+
+#include "configjson.h"
+#include "recorder.h"
+#include "simulator.h"
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -81,4 +86,75 @@ TEST(RadarMap, ExitCodes)
     EXPECT_EQ(run("--recording /nonexistent/rec.sqlite --out /tmp/x").status, 1);
     EXPECT_EQ(run("--scene " + std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json --out /nonexistent/dir/x").status, 1);
     EXPECT_EQ(run("--scene " + std::string(RADAR_SHARED_DIR) + "/scenes/lab-reflector.json --out /tmp/x").status, 1);
+}
+
+namespace {
+
+// Records the scene's drive at `hz` as IF frames with poses, the way radar-record would, plus
+// `poseless` frames without a pose.
+void recordDrive(const std::string &scenePath, const std::string &path, double hz, int poseless)
+{
+    using namespace radar;
+    sim::Scene scene;
+    std::string error;
+    ASSERT_TRUE(sim::loadSceneFile(scenePath, scene, error)) << error;
+    sim::Simulator simulator(scene);
+    const RadarConfig config;
+    const DerivedParams derived = derive(config);
+    std::filesystem::remove(path);
+    recording::Recorder rec;
+    ASSERT_TRUE(rec.create(path, recording::SessionInfo{})) << rec.lastError();
+    ASSERT_TRUE(rec.addConfig(1, toJson(config, 1).dump(), toJson(derived).dump())) << rec.lastError();
+    sim::SensorState base;
+    base.x = scene.sensor.position[0];
+    base.y = scene.sensor.position[1];
+    base.z = scene.sensor.position[2];
+    base.headingDeg = scene.sensor.headingDeg;
+    const int frames = static_cast<int>(std::floor(simulator.trajectoryDuration() * hz + 1e-9)) + 1;
+    std::uint64_t seq = 0;
+    for (int i = 0; i < frames + poseless; ++i) {
+        const double t = i < frames ? i / hz : 0.0;
+        const sim::SensorState s = simulator.trajectoryState(t, base);
+        Frame f;
+        f.seq = ++seq;
+        f.tNs = 1'000'000'000ull + seq * 1'000'000ull;
+        f.kind = FrameKind::If;
+        f.configId = 1;
+        simulator.acquire(config, derived, t, s, f.ifCodes);
+        if (i < frames) {
+            f.pose.x = static_cast<float>(s.x);
+            f.pose.y = static_cast<float>(s.y);
+            f.pose.z = static_cast<float>(s.z);
+            f.pose.headingDeg = static_cast<float>(s.headingDeg);
+            f.sweeperDeg = static_cast<float>(s.sweeperDeg);
+        }
+        ASSERT_TRUE(rec.writeFrame(f)) << rec.lastError();
+    }
+    ASSERT_TRUE(rec.close()) << rec.error();
+}
+
+} // namespace
+
+TEST(RadarMap, RecordingOfADriveGivesTheSceneDrivesMap)
+{
+    const std::string scene = std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json";
+    const std::string dir = std::string(RADAR_BINARY_DIR);
+    const std::string path = dir + "/radar-map-test-drive.sqlite";
+    recordDrive(scene, path, 5.0, 7);
+    const Result fromRec = run("--recording " + path + " --out " + dir + "/radar-map-rec --resolution 0.1");
+    ASSERT_EQ(fromRec.status, 0) << fromRec.out;
+    EXPECT_NE(fromRec.out.find("measurements=291 "), std::string::npos) << fromRec.out; // the 7 poseless frames skipped
+    const Result fromScene = run("--scene " + scene + " --out " + dir + "/radar-map-scene --resolution 0.1 --rate 5");
+    ASSERT_EQ(fromScene.status, 0) << fromScene.out;
+    // Same frames, poses through float32 in the file: the maps agree but for rounding.
+    const std::string a = slurp(dir + "/radar-map-rec.pgm"), b = slurp(dir + "/radar-map-scene.pgm");
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t differ = 0, occupied = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        differ += a[i] != b[i];
+        occupied += a[i] == 0;
+    }
+    EXPECT_GT(occupied, 100u);
+    EXPECT_LT(differ, a.size() / 200) << differ << " of " << a.size();
+    std::filesystem::remove(path);
 }
