@@ -1,5 +1,6 @@
 #include "radarclient.h"
 
+#include "configcommands.h"
 #include "configjson.h"
 #include "framecodec.h"
 #include "validation.h"
@@ -459,33 +460,10 @@ void RadarClient::applyConfig(const radar::RadarConfig &config)
         emit commandFailed(QStringLiteral("CONF"), errors.front().scpiCode, QString::fromStdString(radar::joinMessages(errors)));
         return;
     }
-    const radar::RadarConfig &old = d->config;
-    QStringList cmds;
-    auto num = [](double v) { return QString::number(v, 'g', 12); };
-    cmds << QStringLiteral("CONF:DDS:PATT %1").arg(config.dds.pattern == SweepPattern::Saw ? "SAW" : "TRI");
-    // Order the pairs whose limits depend on each other so every intermediate step is valid.
-    QString fst = QStringLiteral("CONF:DDS:FST %1").arg(config.dds.fstart);
-    QString bw = QStringLiteral("CONF:DDS:BWID %1").arg(num(config.dds.bandwidthHz));
-    QString ninc = QStringLiteral("CONF:DDS:NINC %1").arg(config.dds.nincr);
-    if (config.dds.bandwidthHz > old.dds.bandwidthHz)
-        cmds << fst << ninc << bw;
-    else
-        cmds << bw << ninc << fst;
-    cmds << QStringLiteral("CONF:DDS:SLOP %1").arg(config.dds.slope);
-    QString samp = QStringLiteral("CONF:ADC:SAMP %1").arg(config.adc.samples);
-    QString div = QStringLiteral("CONF:ADC:DIV %1").arg(config.adc.divider);
-    if (static_cast<long>(config.adc.samples) * old.adc.divider <= 16384)
-        cmds << samp << div;
-    else
-        cmds << div << samp;
-    static const char *windows[] = {"RECT", "HANN", "HAMM", "BLAC"};
-    static const char *modes[] = {"MAX", "THR", "CFAR"};
-    cmds << QStringLiteral("CONF:PROC:WIND %1").arg(windows[static_cast<int>(config.processing.window)]);
-    cmds << QStringLiteral("CONF:PROC:PAD %1").arg(config.processing.padding);
-    cmds << QStringLiteral("CONF:DET:MODE %1").arg(modes[static_cast<int>(config.detector.mode)]);
-    cmds << QStringLiteral("CONF:DET:THR %1").arg(num(config.detector.thresholdDb));
-    for (const QString &c : cmds)
-        sendCommand(c);
+    // The server validates each command on its own: send them in an order that keeps every
+    // intermediate configuration valid.
+    for (const std::string &c : configCommands(d->config, config))
+        sendCommand(QString::fromStdString(c));
     requestConfig();
 }
 
