@@ -251,6 +251,29 @@ ScpiError CommandHandler::changeConfig(const std::function<ScpiError(RadarConfig
     return m_engine.setConfig(next);
 }
 
+// CONFigure:ALL <json>: several settings in one change (one validation, one config_id), keys as
+// CONFigure:ALL? names them; keys left out keep their value.
+ScpiError CommandHandler::setAll(const ProgramUnit &u)
+{
+    if (auto e = protocol::expectCount(u, 1); e.failed())
+        return e;
+    if (u.params[0].type == Parameter::Type::Token)
+        return {DataTypeError, "CONF:ALL takes the JSON object as a quoted string or a block #<d><len><json>"};
+    auto j = nlohmann::json::parse(u.params[0].text, nullptr, false);
+    if (j.is_discarded() || !j.is_object())
+        return {IllegalParameterValue, "CONF:ALL needs a JSON object such as {\"samples\":512,\"divider\":4}"};
+    j.erase("config_id"); // as CONF:ALL? answers them: not settings
+    j.erase("step");
+    return changeConfig([&j](RadarConfig &cfg) {
+        RadarConfig next;
+        auto errors = fromJson(j, cfg, next);
+        if (!errors.empty())
+            return ScpiError{errors.front().scpiCode, joinMessages(errors)};
+        cfg = next;
+        return ScpiError{};
+    });
+}
+
 void CommandHandler::addConfigField(const std::string &pattern, std::function<std::string(const RadarConfig &)> get,
                                     std::function<ScpiError(RadarConfig &, const Parameter &)> set)
 {
@@ -368,7 +391,7 @@ void CommandHandler::addConfig()
             } while (id != m_engine.configId());
             c.sendLine(toJson(cfg, id).dump());
             return ScpiError{};
-        }, nullptr);
+        }, [this](Connection &, const ProgramUnit &u) { return setAll(u); }, Guard::Config);
     add("CONFigure:DERived", [this](Connection &c, const ProgramUnit &u) {
             if (auto e = protocol::expectCount(u, 0); e.failed())
                 return e;

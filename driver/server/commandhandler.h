@@ -53,6 +53,7 @@ private:
     void addMotion();
     void addSimulation();
 
+    protocol::ScpiError setAll(const protocol::ProgramUnit &unit);
     protocol::ScpiError changeConfig(const std::function<protocol::ScpiError(RadarConfig &)> &change);
     protocol::ScpiError startFetch(Connection &conn, const protocol::ProgramUnit &unit, FrameData data);
     protocol::ScpiError startMeasure(Connection &conn, const protocol::ProgramUnit &unit, FrameData data);

@@ -495,3 +495,35 @@ TEST(Server, ResetStopsAcquisitionAndRestoresDefaults)
     EXPECT_EQ(q(c, "INIT:CONT?"), "0");
     EXPECT_EQ(q(c, "CONF:ADC:SAMP?"), "288");
 }
+
+TEST(Server, ConfAllSetsSeveralFieldsInOneChange)
+{
+    TestServer s;
+    auto c = s.connect();
+    std::uint32_t id0 = nlohmann::json::parse(q(c, "CONF:ALL?"))["config_id"];
+    // 16384 samples at divider 1 would need two ordered commands; as one change it is direct.
+    cmd(c, "CONF:ADC:DIV 1");
+    cmd(c, "CONF:ALL '{\"samples\":16384,\"window\":\"HANN\"}'");
+    auto j = nlohmann::json::parse(q(c, "CONF:ALL?"));
+    EXPECT_EQ(j["samples"], 16384);
+    EXPECT_EQ(j["window"], "HANN");
+    EXPECT_EQ(j["config_id"].get<std::uint32_t>(), id0 + 2);
+    std::string before = q(c, "CONF:ALL?");
+    EXPECT_EQ(cmdCode(c, "CONF:ALL '{\"divider\":8}'"), -222) << "16384 x 8 exceeds the buffer";
+    std::string error;
+    EXPECT_FALSE(c.command("CONF:ALL '{\"bogus\":1}'", error));
+    EXPECT_NE(error.find("bogus"), std::string::npos) << "core's fromJson names the unknown key: " << error;
+    EXPECT_EQ(cmdCode(c, "CONF:ALL 'not json'"), -224);
+    EXPECT_EQ(cmdCode(c, "CONF:ALL 12"), -104);
+    EXPECT_EQ(q(c, "CONF:ALL?"), before) << "refused whole";
+    // The answer of CONF:ALL? is accepted back as it is.
+    cmd(c, "CONF:PRES DEF");
+    std::string json = before;
+    std::string quoted = "'" + json + "'";
+    cmd(c, "CONF:ALL " + quoted);
+    auto back = nlohmann::json::parse(q(c, "CONF:ALL?"));
+    auto orig = nlohmann::json::parse(before);
+    back.erase("config_id");
+    orig.erase("config_id");
+    EXPECT_EQ(back, orig);
+}
