@@ -527,3 +527,39 @@ TEST(Server, ConfAllSetsSeveralFieldsInOneChange)
     orig.erase("config_id");
     EXPECT_EQ(back, orig);
 }
+
+TEST(Server, SyntaxErrorsReachTheQueueAndLaterUnitsStillRun)
+{
+    TestServer s;
+    RawConnection r(s.srv->port());
+    std::string bad = "CONF\x01:ALL?";
+    r.write(bad + ";SYST:ERR?\n");
+    std::string line;
+    ASSERT_TRUE(r.read(line));
+    EXPECT_EQ(errorCode(line), -101) << line;
+    r.write("POSE 1 2;:SYST:ERR?\n");
+    ASSERT_TRUE(r.read(line));
+    EXPECT_EQ(errorCode(line), -102) << line;
+    r.write("CONF:ADC:SAMP?;:CONF:ADC:SAMP?\n");
+    ASSERT_TRUE(r.read(line));
+    EXPECT_EQ(line, "288");
+    ASSERT_TRUE(r.read(line));
+    EXPECT_EQ(line, "288") << "one response line per query";
+}
+
+TEST(Server, ClientsBeyondTheLimitGetAnExecutionError)
+{
+    auto o = fakeOptions();
+    o.maxClients = 2;
+    TestServer s(o);
+    auto a = s.connect();
+    auto b = s.connect();
+    q(a, "*IDN?");
+    q(b, "*IDN?");
+    RawConnection third(s.srv->port());
+    std::string line;
+    ASSERT_TRUE(third.read(line));
+    EXPECT_EQ(errorCode(line), -200) << line;
+    EXPECT_TRUE(third.closedByPeer(2000));
+    EXPECT_NE(q(a, "*IDN?").find("Lambda-"), std::string::npos);
+}
