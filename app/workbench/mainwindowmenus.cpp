@@ -29,7 +29,7 @@ namespace radar::workbench {
 void MainWindow::buildMenus()
 {
     QMenu *file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    file->addAction(tr("&Quit"), QKeySequence(Qt::CTRL | Qt::Key_Q), this, &QWidget::close);
 
     QMenu *radar = menuBar()->addMenu(tr("&Radar"));
     radar->addAction(tr("&Reconnect"), QKeySequence(Qt::CTRL | Qt::Key_K), this, [this] {
@@ -63,7 +63,7 @@ void MainWindow::buildMenus()
     buildLanguageMenu(m_viewMenu->addMenu(tr("&Language")));
 
     QMenu *help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&User guide"), QKeySequence::HelpContents, this, &MainWindow::showGuide);
+    help->addAction(tr("&User guide"), QKeySequence(Qt::Key_F1), this, &MainWindow::showGuide);
     help->addAction(tr("&About"), this, &MainWindow::showAbout);
 }
 

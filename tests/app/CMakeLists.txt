@@ -4,6 +4,7 @@ if(TARGET radar_workbench_lib)
       qtenvironment.cpp
       cli_test.cpp
       endtoend_test.cpp
+      mainwindow_test.cpp
       options_test.cpp
       recordreplay_test.cpp
     LIBS radar_workbench_lib Qt6::Test)

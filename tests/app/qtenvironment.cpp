@@ -1,6 +1,7 @@
 // One QApplication for the whole suite, on the offscreen platform so no display is needed.
 #include <QApplication>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
@@ -16,11 +17,16 @@ public:
         static int argc = 1;
         static char name[] = "app_tests";
         static char *argv[] = {name, nullptr};
+        // Settings written by the tests (layout, plot settings) stay out of the user's.
+        qputenv("XDG_CONFIG_HOME", m_config.path().toLocal8Bit());
         m_app = std::make_unique<QApplication>(argc, argv);
+        QApplication::setOrganizationName("radar-workbench-tests");
+        QApplication::setApplicationName("app_tests");
     }
     void TearDown() override { m_app.reset(); }
 
 private:
+    QTemporaryDir m_config;
     std::unique_ptr<QApplication> m_app;
 };
 

@@ -5,6 +5,8 @@
 #include "testsignals.h"
 #include "waterfallwidget.h"
 
+#include <QTest>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -94,4 +96,25 @@ TEST(WaterfallWidget, ReadoutNamesRangeTimeAndLevelUnderTheMouse)
     EXPECT_DOUBLE_EQ(w.viewFromM(), 2.0);
     w.resetView();
     EXPECT_DOUBLE_EQ(w.viewToM(), 0.0);
+}
+
+TEST(PlotBase, RKeyResetsAZoomedView)
+{
+    RadarConfig config;
+    std::unique_ptr<LiveData> data(fedData(config, 2, 4.0));
+    ProfilePlot plot(data.get());
+    plot.resize(600, 300);
+    plot.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
+    plot.refresh();
+    const QCPRange home = plot.xAxis->range();
+    plot.xAxis->setRange(1.0, 2.0);
+    QTest::keyClick(&plot, Qt::Key_R);
+    EXPECT_DOUBLE_EQ(plot.xAxis->range().lower, home.lower);
+    EXPECT_DOUBLE_EQ(plot.xAxis->range().upper, home.upper);
+    // A and B place markers where the mouse is.
+    QTest::mouseMove(&plot, QPoint(static_cast<int>(plot.xAxis->coordToPixel(6.0)), 100));
+    QTest::keyClick(&plot, Qt::Key_A);
+    EXPECT_TRUE(plot.marker(0).set);
+    EXPECT_NEAR(plot.marker(0).rangeM, 6.0, 2.0 * (plot.xAxis->range().size() / 600.0));
 }
