@@ -47,35 +47,46 @@ void MapGrid::regrow(std::vector<T> &layer, T fill, int ox, int oy, int w, int h
     layer.swap(grown);
 }
 
-bool MapGrid::ensure(const CellBox &box)
+CellBox MapGrid::grownBounds(const CellBox &box) const
 {
-    if (box.empty())
-        return false;
     int x0 = box.x0, y0 = box.y0, x1 = box.x1, y1 = box.y1;
     if (m_w > 0) {
-        if (contains(x0, y0) && contains(x1, y1))
-            return false;
         x0 = std::min(x0, m_ox);
         y0 = std::min(y0, m_oy);
         x1 = std::max(x1, m_ox + m_w - 1);
         y1 = std::max(y1, m_oy + m_h - 1);
     }
-    const int tx0 = floorDiv(x0, m_tile) * m_tile, ty0 = floorDiv(y0, m_tile) * m_tile;
-    const int tx1 = (floorDiv(x1, m_tile) + 1) * m_tile, ty1 = (floorDiv(y1, m_tile) + 1) * m_tile;
-    const int w = tx1 - tx0, h = ty1 - ty0;
-    regrow(m_p, m_initial, tx0, ty0, w, h);
+    return {floorDiv(x0, m_tile) * m_tile, floorDiv(y0, m_tile) * m_tile, (floorDiv(x1, m_tile) + 1) * m_tile - 1,
+            (floorDiv(y1, m_tile) + 1) * m_tile - 1};
+}
+
+std::size_t MapGrid::cellsAfterGrowth(const CellBox &box) const
+{
+    if (box.empty() || (m_w > 0 && contains(box.x0, box.y0) && contains(box.x1, box.y1)))
+        return cellCount();
+    const CellBox g = grownBounds(box);
+    return static_cast<std::size_t>(g.x1 - g.x0 + 1) * static_cast<std::size_t>(g.y1 - g.y0 + 1);
+}
+
+bool MapGrid::ensure(const CellBox &box)
+{
+    if (box.empty() || (m_w > 0 && contains(box.x0, box.y0) && contains(box.x1, box.y1)))
+        return false;
+    const CellBox g = grownBounds(box);
+    const int w = g.x1 - g.x0 + 1, h = g.y1 - g.y0 + 1;
+    regrow(m_p, m_initial, g.x0, g.y0, w, h);
     if (m_layers & Normals) {
-        regrow(m_nx, 0.0f, tx0, ty0, w, h);
-        regrow(m_ny, 0.0f, tx0, ty0, w, h);
+        regrow(m_nx, 0.0f, g.x0, g.y0, w, h);
+        regrow(m_ny, 0.0f, g.x0, g.y0, w, h);
     }
     if (m_layers & AMax)
-        regrow(m_amax, kNoReturn, tx0, ty0, w, h);
+        regrow(m_amax, kNoReturn, g.x0, g.y0, w, h);
     if (m_layers & Scanned)
-        regrow(m_bits, std::uint16_t{0}, tx0, ty0, w, h);
+        regrow(m_bits, std::uint16_t{0}, g.x0, g.y0, w, h);
     if (m_layers & PMin)
-        regrow(m_pmin, 0.0f, tx0, ty0, w, h);
-    m_ox = tx0;
-    m_oy = ty0;
+        regrow(m_pmin, 0.0f, g.x0, g.y0, w, h);
+    m_ox = g.x0;
+    m_oy = g.y0;
     m_w = w;
     m_h = h;
     return true;

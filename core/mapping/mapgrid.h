@@ -50,6 +50,8 @@ public:
 
     // Grows (never shrinks) to whole tiles covering `box`. Returns true if the arrays changed.
     bool ensure(const CellBox &box);
+    // The cell count ensure(box) would lead to (for refusing a growth beyond a memory limit).
+    std::size_t cellsAfterGrowth(const CellBox &box) const;
 
     float initialOccupancy() const { return m_initial; }
     std::vector<float> &occupancy() { return m_p; }
@@ -68,6 +70,7 @@ public:
     static constexpr float kNoReturn = -1.0e30f; // a_max of a cell no return has reached
 
 private:
+    CellBox grownBounds(const CellBox &box) const; // tile-aligned, inclusive
     template <typename T>
     void regrow(std::vector<T> &layer, T fill, int ox, int oy, int w, int h) const;
 

@@ -4,6 +4,7 @@
 #include "radarmapper.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -62,6 +63,14 @@ bool Mapper::integrate(const Measurement &m, std::string &error)
     // The sensor's own cell too, so the map always covers the trajectory.
     const int sx = m_grid.worldCell(p.x), sy = m_grid.worldCell(p.y);
     box = {std::min(box.x0, sx), std::min(box.y0, sy), std::max(box.x1, sx), std::max(box.y1, sy)};
+    const double mb = double(m_grid.cellsAfterGrowth(box)) * m_grid.bytesPerCell() / 1.0e6;
+    if (mb > m_params.maxMapMB) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "measurement at (%.1f, %.1f) m would grow the map to %.0f MB; the limit (maxMapMB) is %.0f MB",
+                      p.x, p.y, mb, m_params.maxMapMB);
+        error = buf;
+        return false;
+    }
     m_grid.ensure(box);
     if (m_interpreter.entries() > 0)
         update(m_interpreter, beam);

@@ -24,6 +24,7 @@ const std::vector<Field> &fields()
     static const std::vector<Field> table = {
         {"resolutionM", &MappingParams::resolutionM},
         {"tileCells", &MappingParams::tileCells},
+        {"maxMapMB", &MappingParams::maxMapMB},
         {"beamWidthDeg", &MappingParams::beamWidthDeg},
         {"rangeMinM", &MappingParams::rangeMinM},
         {"rangeMaxM", &MappingParams::rangeMaxM},
@@ -101,6 +102,7 @@ std::string validate(const MappingParams &p)
     const std::string checks[] = {
         range("resolutionM", p.resolutionM, 0.005, 5.0, "0.005 to 5 m"),
         range("tileCells", p.tileCells, 8, 1024, "8 to 1024 cells"),
+        range("maxMapMB", p.maxMapMB, 1.0, 1048576.0, "1 to 1048576 MB"),
         range("beamWidthDeg", p.beamWidthDeg, 1.0, 120.0, "1 to 120 degrees"),
         range("rangeMinM", p.rangeMinM, 0.0, 1000.0, "0 to 1000 m"),
         range("rangeMaxM", p.rangeMaxM, 0.1, 1000.0, "0.1 to 1000 m"),

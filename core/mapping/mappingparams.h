@@ -13,6 +13,7 @@ struct MappingParams {
     // Map representation (5.3).
     double resolutionM = 0.05;      // cell edge length
     int tileCells = 64;             // the grid grows in whole tiles of tileCells x tileCells
+    double maxMapMB = 4096;         // a measurement that would grow the map beyond is refused
 
     // Sensor model (4.4.1, 5.5.1).
     double beamWidthDeg = 26.0;     // horizontal half-power beam width

@@ -219,6 +219,21 @@ TEST(Mapper, BadMeasurementsChangeNothing)
     EXPECT_NE(error.find("bin 7"), std::string::npos);
     EXPECT_EQ(mapper->measurementCount(), 0u);
     EXPECT_EQ(mapper->snapshot().cells(), 0u);
+    // A pose far from the mapped area would need a map beyond the memory limit: refused.
+    MappingParams small = fine();
+    small.maxMapMB = 50;
+    auto limited = makeMapper(Algorithm::Radar, small);
+    m.db[7] = -60.0f;
+    m.pose = {0.0, 0.0, 1.0, 0.0};
+    ASSERT_TRUE(limited->integrate(m, error)) << error;
+    const MapSnapshot before = limited->snapshot();
+    m.pose = {900.0, 900.0, 1.0, 0.0};
+    EXPECT_FALSE(limited->integrate(m, error));
+    EXPECT_NE(error.find("maxMapMB"), std::string::npos) << error;
+    const MapSnapshot after = limited->snapshot();
+    EXPECT_EQ(after.cells(), before.cells());
+    EXPECT_EQ(after.occupancy, before.occupancy);
+    EXPECT_EQ(limited->measurementCount(), 1u);
     MappingParams bad;
     bad.resolutionM = 0;
     EXPECT_THROW(makeMapper(Algorithm::Radar, bad), std::invalid_argument);
