@@ -5,6 +5,7 @@
 #include "mapoptions.h"
 #include "mapquality.h"
 #include "mapwriter.h"
+#include "scene.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,7 +23,7 @@ using namespace radar;
 
 namespace {
 
-bool evaluate(const mapapp::MapOptions &o, const mapping::MapSnapshot &snapshot)
+bool evaluate(const mapapp::MapOptions &o, const mapping::MappingParams &params, const mapping::MapSnapshot &snapshot)
 {
     std::ifstream in(o.scene);
     mapping::GroundTruth truth;
@@ -39,9 +40,9 @@ bool evaluate(const mapapp::MapOptions &o, const mapping::MapSnapshot &snapshot)
         return false;
     }
     mapping::QualityOptions q;
-    q.rangeMinM = o.params.rangeMinM;
-    q.rangeMaxM = o.params.rangeMaxM;
-    q.beamWidthDeg = o.params.beamWidthDeg;
+    q.rangeMinM = params.rangeMinM;
+    q.rangeMaxM = params.rangeMaxM;
+    q.beamWidthDeg = params.beamWidthDeg;
     const mapping::MapQuality r = mapping::evaluateMap(snapshot, truth, snapshot.trajectory, q);
     std::printf("precision=%.3f recall=%.3f occupied=%d seeable=%d tolerance=%.2f\n", r.precision, r.recall,
                 r.occupiedCells, r.seeableSamples, q.toleranceM);
@@ -65,7 +66,15 @@ int run(const mapapp::MapOptions &o)
     const auto start = std::chrono::steady_clock::now();
     if (!outputWritable(o.out))
         return 1;
-    auto mapper = mapping::makeMapper(o.algorithm, o.params);
+    mapping::MappingParams params = o.params;
+    // The beam width comes from the sensor model: a scene's own azimuth_hpbw_deg replaces the
+    // default unless the parameters set another one.
+    sim::Scene scene;
+    std::string ignored;
+    if (!o.scene.empty() && params.beamWidthDeg == mapping::MappingParams{}.beamWidthDeg
+        && sim::loadSceneFile(o.scene, scene, ignored))
+        params.beamWidthDeg = scene.sensor.azimuthHpbwDeg;
+    auto mapper = mapping::makeMapper(o.algorithm, params);
     mapapp::InputStats stats;
     std::string error;
     const bool ok = o.scene.empty() ? mapapp::mapRecording(o.recording, o.perRamp, *mapper, stats, error)
@@ -84,7 +93,7 @@ int run(const mapapp::MapOptions &o)
         std::cerr << "radar-map: " << error << "\n";
         return 1;
     }
-    if (o.evaluate && !evaluate(o, snapshot))
+    if (o.evaluate && !evaluate(o, params, snapshot))
         return 1;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("measurements=%llu cells=%d*%d seconds=%.2f\n", static_cast<unsigned long long>(snapshot.measurements),

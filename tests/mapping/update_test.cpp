@@ -272,3 +272,32 @@ TEST(Mapper, ReadersSeeWholeMeasurementsWhileTheEngineUpdates)
     EXPECT_GT(snapshots, 0);
     EXPECT_EQ(mapper->measurementCount(), 200u);
 }
+
+TEST(Measurement, FromSpectrumFrameAddsSweeperAndPanToTheHeading)
+{
+    radar::Frame f;
+    f.seq = 9;
+    f.kind = radar::FrameKind::Spectrum;
+    f.spectrumDb = {-60.0f, -50.0f};
+    f.pose.x = 1.5f;
+    f.pose.y = -2.0f;
+    f.pose.z = 1.2f;
+    f.pose.headingDeg = 90.0f;
+    f.sweeperDeg = 10.0f;
+    f.panDeg = -4.0f;
+    std::string error;
+    const auto m = measurementFromFrame(f, 0.2, error);
+    ASSERT_TRUE(m) << error;
+    EXPECT_DOUBLE_EQ(m->pose.headingDeg, 96.0);
+    EXPECT_DOUBLE_EQ(m->pose.x, 1.5);
+    EXPECT_EQ(m->db, f.spectrumDb);
+    EXPECT_DOUBLE_EQ(m->binM, 0.2);
+    EXPECT_FALSE(measurementFromFrame(f, 0.0, error));
+    EXPECT_NE(error.find("bin size"), std::string::npos);
+    f.pose.headingDeg = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_FALSE(measurementFromFrame(f, 0.2, error));
+    EXPECT_NE(error.find("frame 9 has no pose"), std::string::npos) << error;
+    f.kind = radar::FrameKind::If;
+    EXPECT_FALSE(measurementFromFrame(f, 0.2, error));
+    EXPECT_NE(error.find("not a spectrum frame"), std::string::npos) << error;
+}
