@@ -279,6 +279,17 @@ bool RecordingReader::readFrameBySeq(std::uint64_t seq, Frame &frame, std::strin
     return ok;
 }
 
+bool RecordingReader::readFrameAtTime(std::uint64_t tNs, Frame &frame, std::string &error)
+{
+    const auto index = indexAtTime(tNs);
+    if (!index) {
+        error = "the recording has no frame at or after t_ns " + std::to_string(tNs) + " (it ends at " +
+                std::to_string(m_lastNs) + ")";
+        return false;
+    }
+    return readFrame(*index, frame, error);
+}
+
 std::optional<std::uint64_t> RecordingReader::firstIndexWhere(SqliteStatement &stmt, std::uint64_t value)
 {
     if (!isOpen())

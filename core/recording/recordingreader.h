@@ -43,6 +43,8 @@ public:
 
     bool readFrame(std::uint64_t index, Frame &frame, std::string &error);
     bool readFrameBySeq(std::uint64_t seq, Frame &frame, std::string &error);
+    // The first frame (in recording order) taken at or after tNs.
+    bool readFrameAtTime(std::uint64_t tNs, Frame &frame, std::string &error);
     // Index of the first frame (in recording order) with seq >= `seq` / t_ns >= `tNs`; nullopt
     // when every frame is before it.
     std::optional<std::uint64_t> indexOfSeq(std::uint64_t seq);

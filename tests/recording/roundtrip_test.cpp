@@ -88,6 +88,9 @@ TEST(RecordingRoundTrip, FramesComeBackIdenticalByIndexSeqTimeAndCursor)
         ASSERT_TRUE(reader.readFrameBySeq(r.frames[i].seq, bySeq, error)) << error;
         expectSameFrame(bySeq, r.frames[i]);
         EXPECT_EQ(reader.indexAtTime(r.frames[i].tNs), i);
+        Frame atTime;
+        ASSERT_TRUE(reader.readFrameAtTime(r.frames[i].tNs - 1, atTime, error)) << error;
+        EXPECT_EQ(atTime.seq, r.frames[i].seq);
         EXPECT_EQ(reader.indexOfSeq(r.frames[i].seq), i);
     }
     // Seq 21 was missed: the first frame at or after it is seq 23, index 10.
@@ -96,6 +99,8 @@ TEST(RecordingRoundTrip, FramesComeBackIdenticalByIndexSeqTimeAndCursor)
     Frame f;
     EXPECT_FALSE(reader.readFrameBySeq(21, f, error));
     EXPECT_NE(error.find("seq 21"), std::string::npos) << error;
+    EXPECT_FALSE(reader.readFrameAtTime(r.frames.back().tNs + 1, f, error));
+    EXPECT_NE(error.find("no frame at or after"), std::string::npos) << error;
     EXPECT_FALSE(reader.readFrame(r.frames.size(), f, error));
     EXPECT_NE(error.find("outside the recording"), std::string::npos) << error;
 
