@@ -140,10 +140,11 @@ public:
             lockHeld = false;
             emit q->lockChanged(false);
         }
-        socket->abort();
         if (!retry)
             wanted = false;
+        // The state first: abort() may emit disconnected(), which must not see Connected.
         setState(s, why);
+        socket->abort();
         if (retry)
             scheduleRetry();
     }
