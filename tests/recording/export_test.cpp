@@ -354,3 +354,28 @@ TEST_F(ExportTest, CommandLineExitCodesAndMessages)
     EXPECT_NE(ok.output.find("exported 9 frames"), std::string::npos) << ok.output;
     EXPECT_TRUE(std::filesystem::exists(dir.file("ok.h5")));
 }
+
+// An old recording exports as well as a new one: the version-1 fixture (16-sample IF frames).
+TEST(ExportOldVersion, VersionOneFixtureExportsToEveryFormat)
+{
+    ScratchDir dir;
+    const std::string path = dir.file("v1.radrec");
+    std::filesystem::copy_file(std::string(RADAR_SOURCE_DIR) + "/tests/recording/fixtures/recording-v1.radrec", path);
+    RecordingReader reader;
+    std::string error;
+    ASSERT_TRUE(reader.open(path, error)) << error;
+    CsvExporter csv;
+    ASSERT_TRUE(csv.run(reader, dir.file("v1.csv"), error)) << error;
+    EXPECT_EQ(csv.framesExported(), 3u);
+    NpyExporter npy;
+    ASSERT_TRUE(npy.run(reader, dir.file("v1npy"), error)) << error;
+    EXPECT_EQ(parseNpy(readFile(dir.file("v1npy/if_16.npy"))).shape, "3, 16");
+    Hdf5Exporter h5;
+    ASSERT_TRUE(h5.run(reader, dir.file("v1.h5"), error)) << error;
+    const hid_t file = H5Fopen(dir.file("v1.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    EXPECT_EQ(readDataset<std::uint64_t>(file, "/if_16/seq", H5T_NATIVE_UINT64, 3),
+              (std::vector<std::uint64_t>{100, 101, 103}));
+    EXPECT_EQ(readAttribute<std::int64_t>(file, "format_version", H5T_NATIVE_INT64), 1);
+    H5Fclose(file);
+}

@@ -162,6 +162,22 @@ TEST_F(RecordCliTest, RecordsTheRequestedFramesWithTheirConfiguration)
     EXPECT_TRUE(error.empty()) << error;
 }
 
+TEST_F(RecordCliTest, SpectrumKindRecordsProcessedFramesOfTheConfiguredLength)
+{
+    const std::string out = dir.file("s.radrec");
+    const Result r = record({"--connect", address, "--out", out, "--frames", "10", "--kind", "spectrum", "--quiet"});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    RecordingReader reader;
+    std::string error;
+    ASSERT_TRUE(reader.open(out, error)) << error;
+    ASSERT_EQ(reader.frameCount(), 10u);
+    Frame f;
+    ASSERT_TRUE(reader.readFrame(9, f, error)) << error;
+    EXPECT_EQ(f.kind, FrameKind::Spectrum);
+    const auto derived = nlohmann::json::parse(reader.config(f.configId)->derivedJson);
+    EXPECT_EQ(f.spectrumDb.size(), derived["bin_count"].get<std::size_t>());
+}
+
 TEST_F(RecordCliTest, ConfigurationChangeMidRecordingIsRecordedUnderItsOwnId)
 {
     const std::string out = dir.file("change.radrec");

@@ -6,6 +6,9 @@
 #include "manualclock.h"
 #include "recorder.h"
 #include "replaysource.h"
+#include "sqlitedb.h"
+
+#include <sqlite3.h>
 
 using namespace radar;
 using namespace radar::recording;
@@ -207,6 +210,37 @@ TEST_F(ReplayTest, WaitFrameSleepsOnTheInjectedClockUntilTheFrameIsDue)
     EXPECT_FALSE(source.waitFrame(f, 30 * kMs));
     ASSERT_NE(source.config(1), nullptr);
     EXPECT_EQ(source.config(2), nullptr);
+}
+
+TEST(ReplaySourceOpen, DamagedFrameEndsTheReplayWithItsReason)
+{
+    ScratchDir dir;
+    const std::string path = dir.file("d.radrec");
+    {
+        Recorder rec;
+        ASSERT_TRUE(rec.create(path, SessionInfo{}));
+        ASSERT_TRUE(rec.addConfig(1, configJson(RadarConfig{}, 1), derivedJson(RadarConfig{})));
+        for (std::uint64_t seq = 0; seq < 6; ++seq)
+            ASSERT_TRUE(rec.writeFrame(makeIfFrame(seq)));
+        ASSERT_TRUE(rec.close());
+    }
+    SqliteDb db;
+    std::string error;
+    ASSERT_TRUE(db.open(path, SQLITE_OPEN_READWRITE, error));
+    ASSERT_TRUE(db.exec("UPDATE frames SET payload = X'00' WHERE idx = 3", error)) << error;
+    db.close();
+    ManualClock clock;
+    ReplaySource source(&clock);
+    ASSERT_TRUE(source.open(path, error)) << error;
+    source.setAsFastAsPossible(true);
+    source.setLoop(true);
+    Frame f;
+    std::vector<std::uint64_t> seqs;
+    while (source.poll(f))
+        seqs.push_back(f.seq);
+    EXPECT_EQ(seqs, (std::vector<std::uint64_t>{0, 1, 2}));
+    EXPECT_TRUE(source.atEnd()); // an error ends the replay even with loop on
+    EXPECT_NE(source.error().find("frame 3 (seq 3) is damaged"), std::string::npos) << source.error();
 }
 
 TEST(ReplaySourceOpen, EmptyRecordingAndMissingFileAreRefused)
