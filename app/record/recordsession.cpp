@@ -21,6 +21,11 @@ bool RecordSession::startAcquisition()
     std::string answer, error;
     if (m_client.query("INIT:CONT?", answer, error))
         m_wasContinuous = answer == "1" || answer == "ON";
+    else
+        m_wasContinuous = false;
+    // Already running (e.g. the GUI started it, perhaps holding the lock): just fetch.
+    if (m_wasContinuous)
+        return true;
     if (!m_client.command("INIT:CONT ON", error))
         return fail("the server refused continuous acquisition: " + error);
     return true;
