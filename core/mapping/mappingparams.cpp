@@ -38,6 +38,7 @@ const std::vector<Field> &fields()
         {"interpolationStepM", &MappingParams::interpolationStepM},
         {"useNormals", &MappingParams::useNormals},
         {"cosExponent", &MappingParams::cosExponent},
+        {"normalsFromTargets", &MappingParams::normalsFromTargets},
         {"useRangeWeight", &MappingParams::useRangeWeight},
         {"rangeFalloff", &MappingParams::rangeFalloff},
         {"useConfidenceLimit", &MappingParams::useConfidenceLimit},

@@ -33,6 +33,7 @@ struct MappingParams {
     // Update weighting (5.5.2).
     bool useNormals = true;         // |cos phi|^k term
     double cosExponent = 10.0;      // k: weight ~1/3 at 26 deg
+    bool normalsFromTargets = false;// true: only echoes above T set normals (free cells have none)
     bool useRangeWeight = true;     // linear falloff term
     double rangeFalloff = 3.0;      // r_falloff: weight 1 at range 0, 1/r_falloff at r_max (chosen)
 

@@ -55,6 +55,8 @@ void RadarMapper::update(const ProfileInterpreter &profile, const BeamShape &bea
     const float r0 = static_cast<float>(profile.rStart()), invStep = static_cast<float>(1.0 / profile.step());
     const DirectionSplit split = splitDirections(beam);
     const bool useNormals = P.useNormals, limit = P.useConfidenceLimit;
+    // Only echoes above T are surfaces with a normal (normalsFromTargets), else any return.
+    const float normalFloor = P.normalsFromTargets ? static_cast<float>(P.thresholdDb) : MapGrid::kNoReturn;
 
     const int bins = m_bins;
     const float *pMinTable = m_pMinTable.data();
@@ -75,13 +77,14 @@ void RadarMapper::update(const ProfileInterpreter &profile, const BeamShape &bea
         if (k < 0 || k >= entries)
             return;
         // 5.1.1: the normal points back along the strongest return seen so far.
-        if (amp[k] > amax[c]) {
+        if (amp[k] > amax[c] && amp[k] > normalFloor) {
             amax[c] = amp[k];
             nx[c] = -dx;
             ny[c] = -dy;
         }
-        // The normal term's cosine; the power and the range term are applied in flush().
-        const float cs = useNormals ? std::abs(nx[c] * dx + ny[c] * dy) : 1.0f;
+        // The normal term's cosine (1 while a cell has no normal yet); the power and the range
+        // term are applied in flush().
+        const float cs = useNormals && amax[c] != MapGrid::kNoReturn ? std::abs(nx[c] * dx + ny[c] * dy) : 1.0f;
         if (!(cs > 0.0f))
             return; // zero weight: no effect at all (5.1.1)
         // 5.1.2: which direction bin this scan comes from.
