@@ -236,6 +236,26 @@ TEST_F(RecordCliTest, SigtermEndsCleanlyAndKillNineKeepsCommittedFrames)
     EXPECT_EQ(n, reader.frameCount()) << error;
 }
 
+// A workbench holding the lock with acquisition running: radar-record only fetches, which the
+// lock allows, and leaves acquisition running at the end.
+TEST_F(RecordCliTest, RecordsBesideAClientHoldingTheLock)
+{
+    client::SyncClient owner;
+    std::string error, answer;
+    ASSERT_TRUE(owner.connect(address, 5000, error)) << error;
+    ASSERT_TRUE(owner.query("SYST:LOCK:REQ?", answer, error)) << error;
+    ASSERT_EQ(answer, "1");
+    ASSERT_TRUE(owner.command("INIT:CONT ON", error)) << error;
+    const std::string out = dir.file("locked.radrec");
+    const Result r = record({"--connect", address, "--out", out, "--frames", "20", "--quiet"});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    ASSERT_TRUE(owner.query("INIT:CONT?", answer, error)) << error;
+    EXPECT_TRUE(answer == "1" || answer == "ON") << answer;
+    RecordingReader reader;
+    ASSERT_TRUE(reader.open(out, error)) << error;
+    EXPECT_EQ(reader.frameCount(), 20u);
+}
+
 TEST_F(RecordCliTest, UsageAndRuntimeErrorsHaveTheirExitCodes)
 {
     EXPECT_EQ(record({"--help"}).exitCode, 0);
