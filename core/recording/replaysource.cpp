@@ -314,6 +314,14 @@ const ConfigRecord *ReplaySource::config(std::uint32_t configId) const
     return m_reader.config(configId);
 }
 
+std::optional<std::uint32_t> ReplaySource::nextConfigId() const
+{
+    std::lock_guard lock(m_mutex);
+    if (!m_next)
+        return std::nullopt;
+    return m_next->configId;
+}
+
 std::uint64_t ReplaySource::position() const
 {
     std::lock_guard lock(m_mutex);

@@ -46,6 +46,9 @@ public:
     bool seekTime(std::uint64_t tNs);  // first frame with recorded t_ns >= tNs
     std::uint64_t position() const;    // index of the next frame
     std::uint64_t loops() const;       // completed loops
+    // config_id of the next frame, so a server backend can switch to the recorded configuration
+    // (config(id)->json through core's fromJson) before serving it; nullopt at the end.
+    std::optional<std::uint32_t> nextConfigId() const;
     // ns until the next frame is due (0: now); nullopt when paused or ended.
     std::optional<std::int64_t> nsUntilNext();
 

@@ -149,6 +149,7 @@ TEST_F(ReplayTest, EndsWithoutLoopAndLoopsWithOne)
         ++n;
     EXPECT_EQ(n, 13);
     EXPECT_TRUE(source.atEnd());
+    EXPECT_FALSE(source.nextConfigId().has_value());
     EXPECT_EQ(source.error(), "");
     EXPECT_EQ(clock.nowNs(), 5 * kMs); // as fast as possible never waits
     // Turning loop on after the end starts over.
@@ -210,6 +211,7 @@ TEST_F(ReplayTest, WaitFrameSleepsOnTheInjectedClockUntilTheFrameIsDue)
     EXPECT_FALSE(source.waitFrame(f, 30 * kMs));
     ASSERT_NE(source.config(1), nullptr);
     EXPECT_EQ(source.config(2), nullptr);
+    EXPECT_EQ(source.nextConfigId(), 1u);
 }
 
 TEST(ReplaySourceOpen, DamagedFrameEndsTheReplayWithItsReason)
