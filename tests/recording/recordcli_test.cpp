@@ -117,6 +117,26 @@ protected:
     std::string address;
 };
 
+// Polls the recording a child is writing until `condition` holds (20 s at most).
+template <typename Condition>
+bool waitFor(const std::string &path, Condition condition)
+{
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < deadline) {
+        RecordingReader r;
+        std::string e;
+        if (r.open(path, e) && condition(r))
+            return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return false;
+}
+
+bool waitForFrames(const std::string &path)
+{
+    return waitFor(path, [](RecordingReader &r) { return r.frameCount() > 0; });
+}
+
 std::string lastLine(const std::string &s)
 {
     std::string t = s;
@@ -181,12 +201,21 @@ TEST_F(RecordCliTest, SpectrumKindRecordsProcessedFramesOfTheConfiguredLength)
 TEST_F(RecordCliTest, ConfigurationChangeMidRecordingIsRecordedUnderItsOwnId)
 {
     const std::string out = dir.file("change.radrec");
-    Child rec = spawn({kBin + "radar-record", "--connect", address, "--out", out, "--seconds", "2.5", "--quiet"});
+    Child rec = spawn({kBin + "radar-record", "--connect", address, "--out", out, "--quiet"});
     client::SyncClient control;
     std::string error;
     ASSERT_TRUE(control.connect(address, 5000, error)) << error;
-    std::this_thread::sleep_for(std::chrono::milliseconds(800));
+    // Wait (on the file itself, no fixed sleeps) for frames of the first configuration, change
+    // the configuration, wait for the second one to be recorded, then end the recording.
+    ASSERT_TRUE(waitForFrames(out));
     ASSERT_TRUE(control.command("CONF:ADC:SAMP 256", error)) << error;
+    ASSERT_TRUE(waitFor(out, [](RecordingReader &r) {
+        Frame last;
+        std::string e;
+        return r.configs().size() == 2 && r.frameCount() > 0 && r.readFrame(r.frameCount() - 1, last, e) &&
+               last.ifCodes.size() == 256;
+    }));
+    ::kill(rec.pid, SIGTERM);
     const std::string output = readAllFrom(rec.out);
     ASSERT_EQ(waitExit(rec.pid), 0) << output;
     control.command("*RST", error);
@@ -210,7 +239,7 @@ TEST_F(RecordCliTest, SigtermEndsCleanlyAndKillNineKeepsCommittedFrames)
 {
     const std::string clean = dir.file("term.radrec");
     Child a = spawn({kBin + "radar-record", "--connect", address, "--out", clean, "--quiet"});
-    std::this_thread::sleep_for(std::chrono::milliseconds(1200));
+    ASSERT_TRUE(waitForFrames(clean));
     ::kill(a.pid, SIGTERM);
     const std::string output = readAllFrom(a.out);
     EXPECT_EQ(waitExit(a.pid), 0) << output;
@@ -219,7 +248,7 @@ TEST_F(RecordCliTest, SigtermEndsCleanlyAndKillNineKeepsCommittedFrames)
 
     const std::string killed = dir.file("kill.radrec");
     Child b = spawn({kBin + "radar-record", "--connect", address, "--out", killed, "--quiet"});
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500)); // > 1 s: at least one commit
+    ASSERT_TRUE(waitForFrames(killed)); // at least one commit is in the file
     ::kill(b.pid, SIGKILL);
     EXPECT_EQ(waitExit(b.pid), 128 + SIGKILL);
     ::close(b.out);
