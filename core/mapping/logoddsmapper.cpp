@@ -34,16 +34,11 @@ void LogOddsMapper::update(const ProfileInterpreter &profile, const BeamShape &b
 
 void LogOddsMapper::fillLayers(MapSnapshot &s, unsigned layers) const
 {
-    if (layers & Occupancy) {
-        const auto &L = m_grid.occupancy();
-        s.occupancy.resize(L.size());
-        for (std::size_t i = 0; i < L.size(); ++i)
-            s.occupancy[i] = static_cast<float>(1.0 / (1.0 + std::exp(-double(L[i]))));
-    }
-    if (layers & Directions) {
-        const auto &seen = m_grid.scanned();
-        s.directions.assign(seen.begin(), seen.end());
-    }
+    if (layers & Occupancy)
+        copyRegion(m_grid.occupancy(), s.occupancy, s,
+                   [](float l) { return static_cast<float>(1.0 / (1.0 + std::exp(-double(l)))); });
+    if (layers & Directions)
+        copyRegion(m_grid.scanned(), s.directions, s, [](std::uint16_t b) { return static_cast<std::uint8_t>(b); });
 }
 
 } // namespace radar::mapping

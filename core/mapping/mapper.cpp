@@ -3,6 +3,7 @@
 #include "logoddsmapper.h"
 #include "radarmapper.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -83,19 +84,38 @@ bool Mapper::integrate(const Measurement &m, std::string &error)
 MapSnapshot Mapper::snapshot(unsigned layers) const
 {
     std::lock_guard lock(m_mutex);
+    const CellBox all{m_grid.originX(), m_grid.originY(), m_grid.originX() + m_grid.width() - 1,
+                      m_grid.originY() + m_grid.height() - 1};
+    return snapshotLocked(layers, all);
+}
+
+MapSnapshot Mapper::snapshot(unsigned layers, const CellBox &region) const
+{
+    std::lock_guard lock(m_mutex);
+    return snapshotLocked(layers, region);
+}
+
+MapSnapshot Mapper::snapshotLocked(unsigned layers, const CellBox &region) const
+{
     MapSnapshot s;
     s.algorithm = std::string(toString(algorithm()));
     s.resolution = m_grid.resolution();
-    s.originX = m_grid.originX();
-    s.originY = m_grid.originY();
-    s.width = m_grid.width();
-    s.height = m_grid.height();
+    const int x0 = std::max(region.x0, m_grid.originX()), y0 = std::max(region.y0, m_grid.originY());
+    const int x1 = std::min(region.x1, m_grid.originX() + m_grid.width() - 1);
+    const int y1 = std::min(region.y1, m_grid.originY() + m_grid.height() - 1);
+    s.originX = x0;
+    s.originY = y0;
+    s.width = std::max(0, x1 - x0 + 1);
+    s.height = std::max(0, y1 - y0 + 1);
+    if (s.width == 0 || s.height == 0)
+        s.width = s.height = 0;
     s.directionBins = algorithm() == Algorithm::Radar ? m_params.directionBins() : 1;
     s.measurements = m_count.load();
     s.version = m_version.load();
     if (layers & Trajectory)
         s.trajectory = m_trajectory;
-    fillLayers(s, layers);
+    if (s.cells() > 0)
+        fillLayers(s, layers);
     return s;
 }
 

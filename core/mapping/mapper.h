@@ -36,6 +36,9 @@ public:
     bool integrate(const Measurement &m, std::string &error);
 
     MapSnapshot snapshot(unsigned layers = All) const;
+    // Only the world cells of `region` (clipped to the map; empty when they do not overlap):
+    // what a live view of a large map copies per repaint.
+    MapSnapshot snapshot(unsigned layers, const CellBox &region) const;
     std::uint64_t measurementCount() const { return m_count.load(); }
     std::uint64_t version() const { return m_version.load(); } // cheap change check for a live view
     const MappingParams &params() const { return m_params; }
@@ -45,12 +48,27 @@ public:
 protected:
     Mapper(const MappingParams &params, unsigned gridLayers, float initialOccupancy);
     virtual void update(const ProfileInterpreter &profile, const BeamShape &beam) = 0;
+    // Fills the layers for the snapshot's region (origin, width, height already set).
     virtual void fillLayers(MapSnapshot &s, unsigned layers) const = 0;
+
+    template <typename T, typename U, typename F>
+    void copyRegion(const std::vector<T> &src, std::vector<U> &dst, const MapSnapshot &s, F convert) const
+    {
+        dst.resize(s.cells());
+        for (int row = 0; row < s.height; ++row) {
+            const std::size_t from = m_grid.index(s.originX, s.originY + row);
+            U *out = dst.data() + static_cast<std::size_t>(row) * s.width;
+            for (int col = 0; col < s.width; ++col)
+                out[col] = convert(src[from + col]);
+        }
+    }
 
     MappingParams m_params;
     MapGrid m_grid;
 
 private:
+    MapSnapshot snapshotLocked(unsigned layers, const CellBox &region) const;
+
     mutable std::mutex m_mutex;
     ProfileInterpreter m_interpreter;
     std::vector<SensorPose> m_trajectory;

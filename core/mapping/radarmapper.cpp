@@ -140,21 +140,19 @@ void RadarMapper::flush(float *occupancy)
 
 void RadarMapper::fillLayers(MapSnapshot &s, unsigned layers) const
 {
+    auto same = [](float v) { return v; };
     if (layers & Occupancy)
-        s.occupancy = m_grid.occupancy();
-    if (layers & Directions) {
-        s.directions.resize(m_grid.cellCount());
-        const auto &bits = m_grid.scanned();
-        for (std::size_t i = 0; i < bits.size(); ++i)
-            s.directions[i] = static_cast<std::uint8_t>(std::popcount(bits[i]));
-    }
+        copyRegion(m_grid.occupancy(), s.occupancy, s, same);
+    if (layers & Directions)
+        copyRegion(m_grid.scanned(), s.directions, s,
+                   [](std::uint16_t b) { return static_cast<std::uint8_t>(std::popcount(b)); });
     if (layers & Normals) {
-        s.normalX = m_grid.normalX();
-        s.normalY = m_grid.normalY();
-        s.aMax = m_grid.aMax();
+        copyRegion(m_grid.normalX(), s.normalX, s, same);
+        copyRegion(m_grid.normalY(), s.normalY, s, same);
+        copyRegion(m_grid.aMax(), s.aMax, s, same);
     }
     if (layers & Bounds)
-        s.pMin = m_grid.pMin();
+        copyRegion(m_grid.pMin(), s.pMin, s, same);
 }
 
 } // namespace radar::mapping

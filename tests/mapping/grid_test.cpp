@@ -75,3 +75,32 @@ TEST(RadarMapper, GrowthNeverMovesWhatIsMapped)
         }
     EXPECT_GT(compared, 100);
 }
+
+TEST(Mapper, RegionSnapshotIsTheSameCellsAsTheWholeMap)
+{
+    GroundTruth truth = {wall(4.0, -3.0, 4.0, 3.0)};
+    for (Algorithm a : {Algorithm::Radar, Algorithm::LogOdds}) {
+        IdealProfiler prof(truth, {});
+        MappingParams p;
+        p.resolutionM = 0.1;
+        auto mapper = makeMapper(a, p);
+        mapDrive(*mapper, prof, straightDrive(0, -1, 0, 1, 0.0, 10));
+        const MapSnapshot all = mapper->snapshot();
+        const MapSnapshot part = mapper->snapshot(Mapper::Occupancy | Mapper::Directions, {30, -5, 45, 7});
+        ASSERT_EQ(part.originX, 30);
+        ASSERT_EQ(part.originY, -5);
+        ASSERT_EQ(part.width, 16);
+        ASSERT_EQ(part.height, 13);
+        for (int row = 0; row < part.height; ++row)
+            for (int col = 0; col < part.width; ++col) {
+                const std::size_t j = all.index(col + part.originX - all.originX, row + part.originY - all.originY);
+                ASSERT_EQ(part.occupancy[part.index(col, row)], all.occupancy[j]);
+                ASSERT_EQ(part.directions[part.index(col, row)], all.directions[j]);
+            }
+        EXPECT_TRUE(part.normalX.empty());
+        EXPECT_EQ(mapper->snapshot(Mapper::All, {10000, 10000, 10010, 10010}).cells(), 0u);
+        // Clipped to the map.
+        const MapSnapshot big = mapper->snapshot(Mapper::Occupancy, {-100000, -100000, 100000, 100000});
+        EXPECT_EQ(big.cells(), all.cells());
+    }
+}
