@@ -195,6 +195,7 @@ TEST(RecordingCrash, FullFileStopsRecordingCleanlyAndKeepsTheCommittedFrames)
     while (rec.writeFrame(makeIfFrame(seq)) && seq < 100000)
         ++seq;
     ASSERT_TRUE(rec.failed()) << "the size limit was never hit";
+    RecordProperty("message", rec.error());
     EXPECT_NE(rec.error().find("disk is full"), std::string::npos) << rec.error();
     EXPECT_NE(rec.error().find("keeps the " + std::to_string(rec.framesCommitted()) + " frames"), std::string::npos)
         << rec.error();
@@ -252,6 +253,7 @@ TEST(RecordingCrash, WriteErrorFromTheFileSystemStopsRecordingCleanly)
     ::waitpid(pid, &status, 0);
     ASSERT_TRUE(WIFEXITED(status)) << "the recorder child crashed";
     ASSERT_EQ(WEXITSTATUS(status), 0) << "the recorder did not stop on the write error";
+    RecordProperty("message", message);
     EXPECT_NE(message.find("recording stopped"), std::string::npos) << message;
     EXPECT_NE(message.find("disk"), std::string::npos) << message;
     EXPECT_GT(committed, 0u);
