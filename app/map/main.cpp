@@ -85,7 +85,10 @@ int run(const mapapp::MapOptions &o)
     }
     if (stats.skipped > 0)
         std::cerr << "radar-map: skipped " << stats.skipped << " of " << stats.frames << " frames without a usable pose\n";
-    const mapping::MapSnapshot snapshot = mapper->snapshot();
+    // Only the layers the writers use: a big map's full snapshot would double the memory.
+    const mapping::MapSnapshot snapshot = mapper->snapshot(mapping::Mapper::Occupancy | mapping::Mapper::Directions
+                                                           | mapping::Mapper::Trajectory
+                                                           | (o.normals ? mapping::Mapper::Normals : 0u));
     mapping::ImageOptions image;
     image.normals = o.normals;
     image.scale = o.scale;
