@@ -6,6 +6,7 @@
 #include <sqlite3.h>
 
 #include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -96,7 +97,41 @@ bool RecordingReader::open(const std::string &path, std::string &error)
     std::string sqliteError;
     if (!m_db.open(path, SQLITE_OPEN_READONLY, sqliteError))
         return fail(error, "cannot open " + path + ": " + sqliteError);
+    if (!openOnReadOnlyMedium(error))
+        return false;
     return checkIdentity(error) && loadSession(error) && loadConfigs(error) && loadCounts(error);
+}
+
+// A WAL file needs its -shm beside it even to be read; on a read-only folder or medium SQLite
+// cannot create it. A finished recording has no WAL content, so it is opened as immutable
+// there; an unfinished one (WAL with commits) cannot be replayed in place, and we say so.
+bool RecordingReader::openOnReadOnlyMedium(std::string &error)
+{
+    std::string probe;
+    if (m_db.queryInt("PRAGMA user_version", probe))
+        return true;
+    const int code = m_db.lastErrorCode() & 0xff;
+    if (code != SQLITE_READONLY && code != SQLITE_CANTOPEN)
+        return true; // not a read-only location: checkIdentity() reports it
+    if (fileSize(m_path + "-wal") > 0)
+        return fail(error, m_path + " is in a read-only location and its WAL (" + m_path +
+                               "-wal) holds commits that can only be replayed where the file is writable; copy "
+                               "the recording with its -wal and -shm files to a writable folder");
+    std::string uri = "file:";
+    for (const char c : m_path) {
+        if (c == '?' || c == '#' || c == '%') {
+            char hex[4];
+            std::snprintf(hex, sizeof hex, "%%%02X", static_cast<unsigned char>(c));
+            uri += hex;
+        } else {
+            uri += c;
+        }
+    }
+    uri += "?immutable=1";
+    std::string sqliteError;
+    if (!m_db.open(uri, SQLITE_OPEN_READONLY, sqliteError))
+        return fail(error, "cannot open " + m_path + ": " + sqliteError);
+    return true;
 }
 
 bool RecordingReader::checkIdentity(std::string &error)

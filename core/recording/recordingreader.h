@@ -76,6 +76,7 @@ public:
 
 private:
     bool checkFile(const std::string &path, std::string &error) const;
+    bool openOnReadOnlyMedium(std::string &error);
     bool checkIdentity(std::string &error);
     bool loadSession(std::string &error);
     bool loadConfigs(std::string &error);

@@ -11,6 +11,9 @@
 #include <sqlite3.h>
 
 #include <fstream>
+#include <sched.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <random>
 
 using namespace radar;
@@ -185,4 +188,39 @@ TEST(RecordingCorrupt, DamagedFrameRowIsNamedAndOthersStillRead)
         ++read;
     EXPECT_EQ(read, 3);
     EXPECT_NE(error.find("frame 3"), std::string::npos) << error;
+}
+
+// A finished recording on a read-only folder (an archive, a DVD): SQLite cannot create the WAL's
+// -shm there, so the reader falls back to opening it as immutable. Runs in a child process in a
+// user namespace, where root's files are subject to their permission bits like anyone's.
+TEST(RecordingCorrupt, FinishedRecordingOpensFromAReadOnlyFolder)
+{
+    ScratchDir dir;
+    const std::string folder = dir.file("archive");
+    fs::create_directories(folder);
+    const std::string path = folder + "/run?1.radrec"; // '?' must survive the URI
+    makeRecording(path, 25);
+    ASSERT_FALSE(fs::exists(path + "-wal"));
+    fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        if (::unshare(CLONE_NEWUSER) != 0)
+            ::_exit(77);
+        if (::access(folder.c_str(), W_OK) == 0)
+            ::_exit(78); // still allowed to write: the test would prove nothing
+        RecordingReader reader;
+        std::string error;
+        if (!reader.open(path, error))
+            ::_exit(1);
+        Frame f;
+        ::_exit(reader.frameCount() == 25 && reader.readFrame(24, f, error) && f.seq == 24 ? 0 : 2);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    fs::permissions(folder, fs::perms::owner_all);
+    ASSERT_TRUE(WIFEXITED(status));
+    if (WEXITSTATUS(status) == 77 || WEXITSTATUS(status) == 78)
+        GTEST_SKIP() << "no unprivileged user namespace to make the folder read-only for this process";
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: open failed, 2: wrong content";
 }
