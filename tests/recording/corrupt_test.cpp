@@ -201,6 +201,24 @@ TEST(RecordingCorrupt, FinishedRecordingOpensFromAReadOnlyFolder)
     const std::string path = folder + "/run?1.radrec"; // '?' must survive the URI
     makeRecording(path, 25);
     ASSERT_FALSE(fs::exists(path + "-wal"));
+    // An unfinished recording beside it: its WAL still holds commits (the writer died).
+    const std::string unfinished = folder + "/unfinished.radrec";
+    if (const pid_t writer = ::fork(); writer == 0) {
+        Recorder rec;
+        if (!rec.create(unfinished, SessionInfo{}) ||
+            !rec.addConfig(1, configJson(RadarConfig{}, 1), derivedJson(RadarConfig{})) ||
+            !rec.writeFrame(makeIfFrame(0)) || !rec.commit())
+            ::_exit(1);
+        ::_exit(0); // no close(): the WAL keeps the commit
+    } else {
+        int status = 0;
+        ::waitpid(writer, &status, 0);
+        ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    }
+    ASSERT_GT(fs::file_size(unfinished + "-wal"), 0u);
+    const std::string noShm = folder + "/noshm.radrec";
+    fs::copy_file(unfinished, noShm);
+    fs::copy_file(unfinished + "-wal", noShm + "-wal");
     fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
                                 fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
     const pid_t pid = ::fork();
@@ -214,7 +232,17 @@ TEST(RecordingCorrupt, FinishedRecordingOpensFromAReadOnlyFolder)
         if (!reader.open(path, error))
             ::_exit(1);
         Frame f;
-        ::_exit(reader.frameCount() == 25 && reader.readFrame(24, f, error) && f.seq == 24 ? 0 : 2);
+        if (!(reader.frameCount() == 25 && reader.readFrame(24, f, error) && f.seq == 24))
+            ::_exit(2);
+        // With its -shm present SQLite reads the WAL in place: the committed frame is there.
+        RecordingReader second;
+        if (!second.open(unfinished, error) || second.frameCount() != 1)
+            ::_exit(3);
+        // Without the -shm it cannot (it would have to create one): the reader says what to do.
+        RecordingReader third;
+        if (third.open(noShm, error) || error.find("read-only location") == std::string::npos)
+            ::_exit(4);
+        ::_exit(0);
     }
     int status = 0;
     ::waitpid(pid, &status, 0);
@@ -222,5 +250,6 @@ TEST(RecordingCorrupt, FinishedRecordingOpensFromAReadOnlyFolder)
     ASSERT_TRUE(WIFEXITED(status));
     if (WEXITSTATUS(status) == 77 || WEXITSTATUS(status) == 78)
         GTEST_SKIP() << "no unprivileged user namespace to make the folder read-only for this process";
-    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: open failed, 2: wrong content";
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "1: open failed, 2: wrong content, 3: the unfinished file did not open with its frame, "
+                                     "4: no clear message for a WAL without -shm";
 }
