@@ -70,7 +70,7 @@ CommandTable::Match CommandTable::resolve(const ProgramUnit &unit, std::vector<s
         }
     }
     if (!entry) {
-        m.error = {code::UndefinedHeader, "unknown header " + unit.header + (unit.query ? "" : "") +
+        m.error = {code::UndefinedHeader, "unknown header " + unit.header +
                                               "; see SYSTem:HELP:HEADers? for the known ones"};
         return m;
     }
