@@ -728,6 +728,14 @@
         <source>Written to %1</source>
         <translation>Zapsáno do %1</translation>
     </message>
+    <message>
+        <source>Apply needs a connected radar</source>
+        <translation>Použít lze jen s připojeným radarem</translation>
+    </message>
+    <message>
+        <source>Fix the fields marked red first</source>
+        <translation>Nejprve opravte pole označená červeně</translation>
+    </message>
 </context>
 <context>
     <name>radar::widgets::PresetStore</name>

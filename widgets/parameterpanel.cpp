@@ -322,6 +322,9 @@ void ParameterPanel::modelChanged()
     m_errors->setText(lines.join(QLatin1Char('\n')));
     m_errors->setVisible(!lines.isEmpty());
     m_apply->setEnabled(applyEnabled());
+    m_apply->setToolTip(!m_connected ? tr("Apply needs a connected radar")
+                                     : (applyEnabled() ? tr("Send the configuration to the radar (Ctrl+Return)")
+                                                       : tr("Fix the fields marked red first")));
     m_revert->setEnabled(m_model.pending() || !m_parseErrors.isEmpty());
 }
 
@@ -390,7 +393,7 @@ QString ParameterPanel::derivedText(const QString &key) const
 void ParameterPanel::setConnected(bool connected)
 {
     m_connected = connected;
-    m_apply->setEnabled(applyEnabled());
+    modelChanged();
 }
 
 void ParameterPanel::setServerConfig(const RadarConfig &config, quint32 configId)
