@@ -2,6 +2,7 @@
 // YAML + PGM + PNG, and the exit codes of bad usage and runtime failures.
 
 #include "configjson.h"
+#include "ifprocessor.h"
 #include "recorder.h"
 #include "simulator.h"
 
@@ -93,7 +94,8 @@ namespace {
 
 // Records the scene's drive at `hz` as IF frames with poses, the way radar-record would, plus
 // `poseless` frames without a pose.
-void recordDrive(const std::string &scenePath, const std::string &path, double hz, int poseless)
+void recordDrive(const std::string &scenePath, const std::string &path, double hz, int poseless,
+                 radar::FrameKind kind = radar::FrameKind::If)
 {
     using namespace radar;
     sim::Scene scene;
@@ -102,6 +104,9 @@ void recordDrive(const std::string &scenePath, const std::string &path, double h
     sim::Simulator simulator(scene);
     const RadarConfig config;
     const DerivedParams derived = derive(config);
+    RadarConfig perRamp = config;
+    perRamp.processing.ramps = RampProcessing::PerRamp;
+    IfProcessor processor(perRamp);
     std::filesystem::remove(path);
     recording::Recorder rec;
     ASSERT_TRUE(rec.create(path, recording::SessionInfo{})) << rec.lastError();
@@ -119,9 +124,13 @@ void recordDrive(const std::string &scenePath, const std::string &path, double h
         Frame f;
         f.seq = ++seq;
         f.tNs = 1'000'000'000ull + seq * 1'000'000ull;
-        f.kind = FrameKind::If;
+        f.kind = kind;
         f.configId = 1;
         simulator.acquire(config, derived, t, s, f.ifCodes);
+        if (kind == FrameKind::Spectrum) {
+            f.spectrumDb = processor.process(f.ifCodes).db; // what a SPECTRUM stream carries
+            f.ifCodes.clear();
+        }
         if (i < frames) {
             f.pose.x = static_cast<float>(s.x);
             f.pose.y = static_cast<float>(s.y);
@@ -157,5 +166,25 @@ TEST(RadarMap, RecordingOfADriveGivesTheSceneDrivesMap)
     }
     EXPECT_GT(occupied, 100u);
     EXPECT_LT(differ, a.size() / 200) << differ << " of " << a.size();
+    std::filesystem::remove(path);
+}
+
+TEST(RadarMap, SpectrumRecordingMapsWithTheRecordedBinSize)
+{
+    const std::string scene = std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json";
+    const std::string dir = std::string(RADAR_BINARY_DIR);
+    const std::string path = dir + "/radar-map-test-spectra.sqlite";
+    recordDrive(scene, path, 5.0, 0, radar::FrameKind::Spectrum);
+    const Result fromRec = run("--recording " + path + " --out " + dir + "/radar-map-spec --resolution 0.1");
+    ASSERT_EQ(fromRec.status, 0) << fromRec.out;
+    EXPECT_NE(fromRec.out.find("measurements=291 "), std::string::npos) << fromRec.out;
+    const Result fromScene = run("--scene " + scene + " --out " + dir + "/radar-map-scene2 --resolution 0.1 --rate 5");
+    ASSERT_EQ(fromScene.status, 0);
+    const std::string a = slurp(dir + "/radar-map-spec.pgm"), b = slurp(dir + "/radar-map-scene2.pgm");
+    ASSERT_EQ(a.size(), b.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        differ += a[i] != b[i];
+    EXPECT_LT(differ, a.size() / 200);
     std::filesystem::remove(path);
 }
