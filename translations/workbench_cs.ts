@@ -1244,6 +1244,14 @@
         <source>Open a recording to replay it here.</source>
         <translation>Otevřete záznam a přehrajte ho zde.</translation>
     </message>
+    <message>
+        <source>Language</source>
+        <translation>Jazyk</translation>
+    </message>
+    <message>
+        <source>The language changes when the workbench starts. Restart it now?</source>
+        <translation>Jazyk se změní při spuštění workbenche. Restartovat ho nyní?</translation>
+    </message>
 </context>
 <context>
     <name>radar::workbench::Recording</name>

@@ -19,6 +19,7 @@
 #include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProcess>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -81,7 +82,20 @@ void MainWindow::buildLanguageMenu(QMenu *menu)
         const QString code = QLatin1String(l.code);
         connect(a, &QAction::triggered, this, [this, code] {
             QSettings().setValue(QStringLiteral("language"), code);
-            statusBar()->showMessage(tr("The language changes at the next start of the workbench."), 8000);
+            // Widgets take their texts when built: a restart is the honest way to switch.
+            const auto answer = QMessageBox::question(this, tr("Language"),
+                                                      tr("The language changes when the workbench starts. Restart it now?"));
+            if (answer != QMessageBox::Yes) {
+                statusBar()->showMessage(tr("The language changes at the next start of the workbench."), 8000);
+                return;
+            }
+            QStringList args = QCoreApplication::arguments().mid(1);
+            const int lang = args.indexOf(QStringLiteral("--lang"));
+            if (lang >= 0)
+                args.remove(lang, std::min<qsizetype>(2, args.size() - lang));
+            close(); // saves the layout first
+            QProcess::startDetached(QCoreApplication::applicationFilePath(), args);
+            QCoreApplication::quit();
         });
     }
 }
