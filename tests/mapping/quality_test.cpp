@@ -60,16 +60,20 @@ TEST(MapQuality, ThesisKeepsWallsTheBaselineLosesToGrazingScans)
     std::vector<SensorPose> drive = straightDrive(0, 0, 20, 0, 90.0, 100);
     const std::vector<SensorPose> back = straightDrive(20, 0, 0, 0, 150.0, 400);
     drive.insert(drive.end(), back.begin(), back.end());
-    MapQuality q[2];
-    for (Algorithm a : {Algorithm::Radar, Algorithm::LogOdds}) {
-        IdealProfiler prof(truth, {});
-        auto mapper = makeMapper(a, MappingParams{});
-        mapDrive(*mapper, prof, drive);
-        q[a == Algorithm::Radar ? 0 : 1] = evaluateMap(mapper->snapshot(), truth, drive);
+    for (bool exact : {false, true}) {
+        MappingParams params;
+        params.exactArc = exact;
+        MapQuality q[2];
+        for (Algorithm a : {Algorithm::Radar, Algorithm::LogOdds}) {
+            IdealProfiler prof(truth, {});
+            auto mapper = makeMapper(a, params);
+            mapDrive(*mapper, prof, drive);
+            q[a == Algorithm::Radar ? 0 : 1] = evaluateMap(mapper->snapshot(), truth, drive);
+        }
+        EXPECT_GT(q[0].recall, 0.9) << "exact arc " << exact;
+        EXPECT_LT(q[1].recall, 0.5) << "exact arc " << exact;
+        EXPECT_GE(q[0].precision, q[1].precision - 0.01) << "exact arc " << exact; // not worse (within a point)
     }
-    EXPECT_GT(q[0].recall, 0.9);
-    EXPECT_LT(q[1].recall, 0.5);
-    EXPECT_GE(q[0].precision, q[1].precision - 0.01); // not worse (within one percentage point)
 }
 
 namespace {
