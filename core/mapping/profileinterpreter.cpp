@@ -42,8 +42,9 @@ void ProfileInterpreter::interpret(std::span<const float> db, double binM)
     m_logOdds.clear();
     m_targets = 0;
     m_step = m_p.stepM();
-    const int first = std::max(0, static_cast<int>(std::ceil(m_p.rangeMinM / binM - 1e-9)));
-    const int last = std::min(bins - 1, static_cast<int>(std::floor(m_p.rangeMaxM / binM + 1e-9)));
+    // Clamped in double before the conversion: a tiny bin size must not overflow an int.
+    const int first = static_cast<int>(std::clamp(std::ceil(m_p.rangeMinM / binM - 1e-9), 0.0, double(bins)));
+    const int last = static_cast<int>(std::clamp(std::floor(m_p.rangeMaxM / binM + 1e-9), -1.0, double(bins - 1)));
     m_r0 = m_rEnd = first * binM;
     m_sharp.assign(db.size(), 0.0f);
     if (bins == 0 || !(binM > 0) || last <= first)

@@ -135,3 +135,20 @@ TEST(ProfileInterpreter, SkipsBinsNearerThanTheMinimumRange)
     EXPECT_EQ(in.targetCount(), 2);
     EXPECT_NEAR(in.rStart(), 0.8, 1e-12);
 }
+
+TEST(ProfileInterpreter, ExtremeBinSizesReadNothingAndDoNotCrash)
+{
+    ProfileInterpreter in(testParams());
+    const auto db = twoTargets();
+    in.interpret(db, 1e-12); // every bin nearer than the minimum range... of 0 m: all valid but tiny
+    EXPECT_LE(in.rEnd(), 40 * 1e-12);
+    MappingParams p = testParams();
+    p.rangeMinM = 0.8;
+    ProfileInterpreter near(p);
+    near.interpret(db, 1e-12); // all bins below 0.8 m
+    EXPECT_EQ(near.entries(), 0);
+    near.interpret(db, 1e6);   // only bin 0 in range: nothing to interpolate
+    EXPECT_EQ(near.entries(), 0);
+    near.interpret({}, 0.2);
+    EXPECT_EQ(near.entries(), 0);
+}
