@@ -122,7 +122,8 @@ bool CommandHandler::resume(Connection &conn, double nowS)
         }
         if (nowS < w.deadlineS)
             return false;
-        conn.errors.push(DataStale, std::string(protocol::standardMessage(DataStale)) + "; no frame after seq " + std::to_string(w.afterSeq) +
+        conn.errors.push(DataStale, std::string(protocol::standardMessage(DataStale)) + "; " +
+                                        (w.newest ? std::string("no frame held") : "no frame after seq " + std::to_string(w.afterSeq)) +
                                         " within 2 s; is continuous acquisition on (INITiate:CONTinuous ON)?");
         break;
     }
