@@ -563,3 +563,41 @@ TEST(Server, ClientsBeyondTheLimitGetAnExecutionError)
     EXPECT_TRUE(third.closedByPeer(2000));
     EXPECT_NE(q(a, "*IDN?").find("Lambda-"), std::string::npos);
 }
+
+TEST(Server, LinearStageMovesTheSensorTowardsTheTargets)
+{
+    TestServer s;
+    auto c = s.connect();
+    double binM = derive(RadarConfig{}).binM;
+    auto before = nlohmann::json::parse(q(c, "MEAS:TARG?"));
+    cmd(c, "STAG:POS 0.5");
+    EXPECT_EQ(q(c, "*OPC?"), "1");
+    auto after = nlohmann::json::parse(q(c, "MEAS:TARG?"));
+    ASSERT_GE(before["targets"].size(), 1u);
+    ASSERT_GE(after["targets"].size(), 1u);
+    // The fake's strongest reflector is at 5 m from the stage's zero: 0.5 m of travel brings it
+    // to 4.5 m, which sub-bin refinement resolves well inside half a bin.
+    EXPECT_NEAR(before["targets"][0]["range_m"].get<double>(), 5.0, binM / 2);
+    EXPECT_NEAR(after["targets"][0]["range_m"].get<double>(), 4.5, binM / 2);
+}
+
+TEST(Server, SweeperScanShowsOnFrames)
+{
+    TestServer s;
+    auto c = s.connect();
+    cmd(c, "SWE:SCAN 40,0.5");
+    float lo = 1e9f, hi = -1e9f;
+    for (int i = 0; i < 40; ++i) {
+        Frame f = frame(c, "MEAS:IF?");
+        lo = std::min(lo, f.sweeperDeg);
+        hi = std::max(hi, f.sweeperDeg);
+        EXPECT_LE(std::fabs(f.sweeperDeg), 40.0f + 1e-3f);
+        std::this_thread::sleep_for(std::chrono::milliseconds(15));
+    }
+    EXPECT_GT(hi - lo, 40.0f) << "a 0.5 s period sine of 40 deg sampled over 0.6 s";
+    cmd(c, "SWE:SCAN OFF");
+    Frame a = frame(c, "MEAS:IF?");
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    Frame b = frame(c, "MEAS:IF?");
+    EXPECT_FLOAT_EQ(a.sweeperDeg, b.sweeperDeg) << "stopped where the scan left it";
+}
