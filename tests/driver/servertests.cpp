@@ -458,7 +458,8 @@ TEST(Server, OpcWaitsForMotionAndFramesCarryTheAngles)
 {
     TestServer s;
     auto c = s.connect();
-    cmd(c, "PTU:PAN 30");
+    frame(c, "MEAS:IF?"); // the first acquisition plans the FFT: out of the timed part below
+    cmd(c, "PTU:PAN 30"); // half a second at 60 deg/s
     Frame moving = frame(c, "MEAS:IF?");
     EXPECT_LT(moving.panDeg, 30.0f) << "the pan-tilt unit moves at a finite speed";
     EXPECT_EQ(q(c, "*OPC?"), "1");
