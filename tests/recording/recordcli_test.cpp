@@ -285,6 +285,25 @@ TEST_F(RecordCliTest, RecordsBesideAClientHoldingTheLock)
     EXPECT_EQ(reader.frameCount(), 20u);
 }
 
+TEST_F(RecordCliTest, ServerVanishingMidRecordingIsARuntimeFailureThatKeepsTheFrames)
+{
+    const std::string out = dir.file("lost.radrec");
+    Child rec = spawn({kBin + "radar-record", "--connect", address, "--out", out, "--quiet"});
+    ASSERT_TRUE(waitForFrames(out));
+    ::kill(server.pid, SIGKILL);
+    waitExit(server.pid);
+    server.pid = -1;
+    const std::string output = readAllFrom(rec.out);
+    EXPECT_EQ(waitExit(rec.pid), 1) << output;
+    EXPECT_NE(output.find("lost the server"), std::string::npos) << output;
+    EXPECT_NE(output.find("keeps the"), std::string::npos) << output;
+    RecordingReader reader;
+    std::string error;
+    ASSERT_TRUE(reader.open(out, error)) << error;
+    EXPECT_GT(reader.frameCount(), 0u);
+    EXPECT_NE(output.find("frames written "), std::string::npos) << output; // stdout, before the error on stderr
+}
+
 TEST_F(RecordCliTest, UsageAndRuntimeErrorsHaveTheirExitCodes)
 {
     EXPECT_EQ(record({"--help"}).exitCode, 0);
