@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the workbench needs, only those that are missing.
+# Installs the Debian 12 packages the workbench needs, only those that are missing (clang and
+# its runtime only build the protocol fuzzer that the tests run).
 # Idempotent: a second run installs nothing. Needs root or sudo when something is missing.
 set -euo pipefail
 
@@ -8,6 +9,7 @@ packages=(
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools
   libqcustomplot-dev libfftw3-dev libeigen3-dev nlohmann-json3-dev libsqlite3-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -4,7 +4,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-# Widget tests need no display: Qt's offscreen platform.
-export QT_QPA_PLATFORM=offscreen
 jobs=$(nproc 2>/dev/null || echo 2)
+# The SCPI command fuzzer needs clang's libFuzzer: its own small build, run for a bounded time.
+if command -v clang++ >/dev/null 2>&1; then
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DRADAR_BUILD_GUI=OFF \
+    -DRADAR_BUILD_BENCH=OFF > build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
+  cmake --build build-fuzz --target scpi_fuzzer -j"$jobs" >> build-fuzz.log 2>&1 || { cat build-fuzz.log; exit 1; }
+  ctest --test-dir build-fuzz -R driver_scpi_fuzzer --output-on-failure
+fi
+# Widget tests need no display: Qt's offscreen platform. The whole suite runs last, so its
+# summary is the run's closing line.
+export QT_QPA_PLATFORM=offscreen
 ctest --test-dir build --output-on-failure -j"$jobs"
