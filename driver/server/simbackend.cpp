@@ -69,7 +69,7 @@ bool SimBackend::open(std::string &error)
     if (path.empty()) {
         scene = builtinScene();
     } else if (!sim::loadSceneFile(path, scene, error)) {
-        error = "scene " + path + ": " + error;
+        error = "scene " + error; // loadSceneFile names the file
         return false;
     }
     std::lock_guard lock(m_mutex);
