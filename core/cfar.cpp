@@ -1,5 +1,7 @@
 #include "cfar.h"
 
+#include "kernels.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -101,27 +103,39 @@ void Cfar::caThresholds(const std::vector<float> &power, std::vector<float> &thr
     const int first = std::max(m_lo, g + t), last = std::min(m_hi, size - 1 - g - t);
     const float *factor = m_caFactor.data();
     float *out = threshold.data();
-    for (int i = first; i <= last; ++i)
-        out[i] = (box[i - g - t] + box[i + g + 1]) * factor[i];
-    // Cells near the ends have clipped windows: prefix sums over the two end regions only.
-    const auto clipped = [&](int from, int to) {
-        if (from > to)
-            return;
-        const int a = std::max(0, from - g - t), b = std::min(size, to + g + t + 1);
-        m_prefix.resize(static_cast<std::size_t>(b - a + 1));
-        m_prefix[0] = 0.0;
-        for (int j = a; j < b; ++j)
-            m_prefix[j - a + 1] = m_prefix[j - a] + p[j];
-        const auto window = [&](int x, int y) { // [x, y) clipped to the spectrum
-            x = std::clamp(x, a, b);
-            y = std::clamp(y, a, b);
-            return y > x ? m_prefix[y - a] - m_prefix[x - a] : 0.0;
-        };
-        for (int i = from; i <= to; ++i)
-            out[i] = static_cast<float>((window(i - g - t, i - g) + window(i + g + 1, i + g + 1 + t)) * factor[i]);
+    if (box)
+        kernels::combineWindows(box, first, last, g + t, g + 1, factor, out);
+    // Cells near the ends have windows clipped by the spectrum's ends: a clipped window is a
+    // prefix or a suffix of at most t bins, from two short running sums.
+    m_head.assign(static_cast<std::size_t>(t) + 1, 0.0);
+    m_tail.assign(static_cast<std::size_t>(t) + 1, 0.0);
+    for (int k = 0; k < t && k < size; ++k) {
+        m_head[k + 1] = m_head[k] + p[k];
+        m_tail[k + 1] = m_tail[k] + p[size - 1 - k];
+    }
+    const auto windowSum = [&](int x, int y) -> double { // [x, y) clipped to [0, size)
+        x = std::max(x, 0);
+        y = std::min(y, size);
+        if (y <= x)
+            return 0.0;
+        if (box && y - x == t)
+            return box[x];
+        if (x == 0 && y <= t)
+            return m_head[y];
+        if (y == size && size - x <= t)
+            return m_tail[size - x];
+        double sum = 0; // a spectrum shorter than the windows
+        for (int j = x; j < y; ++j)
+            sum += p[j];
+        return sum;
     };
-    clipped(m_lo, std::min(m_hi, first - 1));
-    clipped(std::max(m_lo, last + 1), m_hi);
+    for (int i = m_lo; i <= m_hi; ++i) {
+        if (i == first && first <= last)
+            i = last + 1; // the interior is done
+        if (i > m_hi)
+            break;
+        out[i] = static_cast<float>((windowSum(i - g - t, i - g) + windowSum(i + g + 1, i + g + 1 + t)) * factor[i]);
+    }
 }
 
 const float *Cfar::boxSums(const float *p, int size, int length)
@@ -131,11 +145,7 @@ const float *Cfar::boxSums(const float *p, int size, int length)
     if (n <= 0 || length <= 0)
         return nullptr;
     m_level.assign(p, p + size); // sums of windows of `span` values
-    const auto doubleSpan = [&](int span) {
-        const int valid = size - 2 * span + 1;
-        for (int i = 0; i < valid; ++i)
-            m_level[i] += m_level[i + span];
-    };
+    const auto doubleSpan = [&](int span) { kernels::addShifted(m_level.data(), size - 2 * span + 1, span); };
     if (std::has_single_bit(static_cast<unsigned>(length))) {
         // The common case (8 training cells): the last doubling is the answer.
         for (int span = 1; span < length; span *= 2)

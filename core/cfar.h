@@ -46,7 +46,8 @@ private:
     std::vector<float> m_scratch;
     std::vector<float> m_box;
     std::vector<float> m_level;
-    std::vector<double> m_prefix;
+    std::vector<double> m_head;
+    std::vector<double> m_tail;
 };
 
 } // namespace radar

@@ -94,8 +94,8 @@ void IfProcessor::processWhole(std::span<const std::int16_t> codes)
     kernels::removeDcAndWindow(codes.data(), n, mean, m_window.data(), time);
     std::fill(time + n, time + m_windowLength, 0.0f);
     m_plan.execute(time, m_freq.data());
-    kernels::power(m_freq.data(), m_spectrum.power.size(), m_powerScale, m_spectrum.power.data());
-    finishDb(m_spectrum);
+    kernels::powerAndDb(m_freq.data(), m_spectrum.power.size(), m_powerScale, m_spectrum.power.data(),
+                        m_spectrum.db.data());
 }
 
 void IfProcessor::processRamps()

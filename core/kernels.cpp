@@ -5,7 +5,7 @@
 namespace radar::kernels {
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define RADAR_CLONES __attribute__((target_clones("avx2", "default")))
+#define RADAR_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define RADAR_CLONES
 #endif
@@ -24,11 +24,14 @@ RADAR_CLONES void removeDcAndWindow(const std::int16_t *codes, std::size_t n, fl
         out[i] = (static_cast<float>(codes[i]) - mean) * window[i];
 }
 
-RADAR_CLONES void power(const std::complex<float> *x, std::size_t n, float scale, float *out)
+RADAR_CLONES void powerAndDb(const std::complex<float> *x, std::size_t n, float scale, float *power, float *db)
 {
-    const float *xf = reinterpret_cast<const float *>(x); // std::complex is two floats
-    for (std::size_t k = 0; k < n; ++k)
-        out[k] = (xf[2 * k] * xf[2 * k] + xf[2 * k + 1] * xf[2 * k + 1]) * scale;
+    const float *xf = reinterpret_cast<const float *>(x);
+    for (std::size_t k = 0; k < n; ++k) {
+        const float p = (xf[2 * k] * xf[2 * k] + xf[2 * k + 1] * xf[2 * k + 1]) * scale;
+        power[k] = p;
+        db[k] = fastPowerToDb(p);
+    }
 }
 
 RADAR_CLONES void addPower(const std::complex<float> *x, std::size_t n, float scale, float *out)
@@ -42,6 +45,21 @@ RADAR_CLONES void powerToDb(const float *power, std::size_t n, float *out)
 {
     for (std::size_t k = 0; k < n; ++k)
         out[k] = fastPowerToDb(power[k]);
+}
+
+RADAR_CLONES void addShifted(float *level, int count, int span)
+{
+    // Reads run ahead of writes by `span`, so the in-place update is a plain vector loop.
+    const float *ahead = level + span;
+    for (int i = 0; i < count; ++i)
+        level[i] += ahead[i];
+}
+
+RADAR_CLONES void combineWindows(const float *box, int first, int last, int before, int after, const float *factor,
+                                 float *out)
+{
+    for (int i = first; i <= last; ++i)
+        out[i] = (box[i - before] + box[i + after]) * factor[i];
 }
 
 RADAR_CLONES void peakMask(const float *power, const float *level, const float *threshold, float thresholdScalar,

@@ -1,7 +1,7 @@
 #pragma once
 // The per-frame inner loops of the IF chain, as free functions so that each is compiled for
-// the baseline x86-64 and for AVX2, picked at load time (GCC target_clones): the chain must
-// cost little more than the FFT itself.
+// the baseline x86-64 and for x86-64-v3 (AVX2 + FMA), picked at load time (GCC target_clones):
+// the chain must cost little more than the FFT itself.
 
 #include <complex>
 #include <cstddef>
@@ -13,13 +13,17 @@ namespace radar::kernels {
 std::int64_t sum(const std::int16_t *codes, std::size_t n);
 // out[i] = (codes[i] - mean) * window[i]
 void removeDcAndWindow(const std::int16_t *codes, std::size_t n, float mean, const float *window, float *out);
-// out[k] = |x[k]|^2 * scale
-void power(const std::complex<float> *x, std::size_t n, float scale, float *out);
+// power[k] = |x[k]|^2 * scale and db[k] = 10 log10(power[k]) in one pass
+void powerAndDb(const std::complex<float> *x, std::size_t n, float scale, float *power, float *db);
 // out[k] += |x[k]|^2 * scale
 void addPower(const std::complex<float> *x, std::size_t n, float scale, float *out);
 // out[k] = 10 log10(power[k])
 void powerToDb(const float *power, std::size_t n, float *out);
 
+// level[i] += level[i + span] for i in [0, count): one doubling step of the CFAR box sums.
+void addShifted(float *level, int count, int span);
+// out[i] = (box[i - before] + box[i + after]) * factor[i] for i in [first, last].
+void combineWindows(const float *box, int first, int last, int before, int after, const float *factor, float *out);
 // mask[i - lo] = 1 where bin i is a local maximum of power (p[i] > p[i-1], p[i] >= p[i+1])
 // and level[i] > threshold[i] (or > thresholdScalar when threshold is null), else 0; for
 // i in [lo, hi], which must have neighbours.

@@ -48,6 +48,27 @@ SubBinRefiner::SubBinRefiner(WindowKind window, int windowLength, int fftLength,
         m_offset.push_back(delta);
         m_gainDb.push_back(20.0 * std::log10(peak / std::max(std::abs(at), 1e-300)));
     }
+    buildUniformTable();
+}
+
+void SubBinRefiner::buildUniformTable()
+{
+    // Resample the calibration on a uniform grid of raw values, so that a lookup per target is
+    // an index computation instead of a binary search.
+    if (m_raw.size() < 2)
+        return;
+    m_rawStart = m_raw.front();
+    m_rawStep = (m_raw.back() - m_raw.front()) / (kUniformPoints - 1);
+    m_uniform.resize(kUniformPoints);
+    std::size_t hi = 1;
+    for (int i = 0; i < kUniformPoints; ++i) {
+        const double raw = i == kUniformPoints - 1 ? m_raw.back() : m_rawStart + i * m_rawStep;
+        while (hi + 1 < m_raw.size() && m_raw[hi] < raw)
+            ++hi;
+        const double f = std::clamp((raw - m_raw[hi - 1]) / (m_raw[hi] - m_raw[hi - 1]), 0.0, 1.0);
+        m_uniform[i] = {m_offset[hi - 1] + f * (m_offset[hi] - m_offset[hi - 1]),
+                        m_gainDb[hi - 1] + f * (m_gainDb[hi] - m_gainDb[hi - 1])};
+    }
 }
 
 double SubBinRefiner::rawComplex(std::complex<double> a, std::complex<double> b, std::complex<double> c)
@@ -75,16 +96,13 @@ double SubBinRefiner::rawPower(double a, double b, double c)
 
 SubBinRefiner::Result SubBinRefiner::lookup(double raw) const
 {
-    if (m_raw.size() < 2 || !std::isfinite(raw))
+    if (m_uniform.empty() || !std::isfinite(raw))
         return {};
-    if (raw <= m_raw.front())
-        return {m_offset.front(), m_gainDb.front()};
-    if (raw >= m_raw.back())
-        return {m_offset.back(), m_gainDb.back()};
-    const auto hi = static_cast<std::size_t>(std::upper_bound(m_raw.begin(), m_raw.end(), raw) - m_raw.begin());
-    const std::size_t lo = hi - 1;
-    const double f = (raw - m_raw[lo]) / (m_raw[hi] - m_raw[lo]);
-    return {m_offset[lo] + f * (m_offset[hi] - m_offset[lo]), m_gainDb[lo] + f * (m_gainDb[hi] - m_gainDb[lo])};
+    const double position = std::clamp((raw - m_rawStart) / m_rawStep, 0.0, kUniformPoints - 1.0);
+    const auto i = std::min(static_cast<int>(position), kUniformPoints - 2);
+    const double f = position - i;
+    const Result &a = m_uniform[i], &b = m_uniform[i + 1];
+    return {a.offset + f * (b.offset - a.offset), a.levelGainDb + f * (b.levelGainDb - a.levelGainDb)};
 }
 
 SubBinRefiner::Result SubBinRefiner::refineComplex(std::span<const std::complex<float>> bins, int k) const

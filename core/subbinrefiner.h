@@ -34,11 +34,16 @@ private:
     static double rawComplex(std::complex<double> a, std::complex<double> b, std::complex<double> c);
     static double rawPower(double a, double b, double c);
     Result lookup(double raw) const;
+    void buildUniformTable();
+
+    static constexpr int kUniformPoints = 1024;
 
     Input m_input = Input::Complex;
     std::vector<double> m_raw;     // raw estimator output, increasing
     std::vector<double> m_offset;  // true offsets for m_raw
     std::vector<double> m_gainDb;  // scalloping correction for m_offset
+    double m_rawStart = 0, m_rawStep = 1;
+    std::vector<Result> m_uniform; // the calibration on a uniform grid of raw values
 };
 
 } // namespace radar
