@@ -144,20 +144,27 @@ const float *Cfar::boxSums(const float *p, int size, int length)
     const int n = size - length + 1;
     if (n <= 0 || length <= 0)
         return nullptr;
-    m_level.assign(p, p + size); // sums of windows of `span` values
-    const auto doubleSpan = [&](int span) { kernels::addShifted(m_level.data(), size - 2 * span + 1, span); };
+    // Sums of windows of `span` values, doubled from one buffer into the other.
+    m_level.resize(static_cast<std::size_t>(size));
+    m_level2.resize(static_cast<std::size_t>(size));
+    const float *level = p;
+    auto doubleSpan = [&](int span) {
+        float *next = level == m_level.data() ? m_level2.data() : m_level.data();
+        kernels::addShifted(level, size - 2 * span + 1, span, next);
+        level = next;
+    };
     if (std::has_single_bit(static_cast<unsigned>(length))) {
         // The common case (8 training cells): the last doubling is the answer.
         for (int span = 1; span < length; span *= 2)
             doubleSpan(span);
-        return m_level.data();
+        return level;
     }
     m_box.assign(static_cast<std::size_t>(n), 0.0f);
     int span = 1, offset = 0;
     for (int bits = length; bits > 0; bits >>= 1) {
         if (bits & 1) {
             for (int i = 0; i < n; ++i)
-                m_box[i] += m_level[i + offset];
+                m_box[i] += level[i + offset];
             offset += span;
         }
         if (bits > 1) {

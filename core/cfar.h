@@ -46,6 +46,7 @@ private:
     std::vector<float> m_scratch;
     std::vector<float> m_box;
     std::vector<float> m_level;
+    std::vector<float> m_level2;
     std::vector<double> m_head;
     std::vector<double> m_tail;
 };

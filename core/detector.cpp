@@ -4,8 +4,6 @@
 #include "kernels.h"
 
 #include <algorithm>
-#include <bit>
-#include <cstring>
 #include <cmath>
 
 namespace radar {
@@ -50,24 +48,24 @@ void Detector::findPeaks(const Spectrum &s, int lo, int hi)
         m_peaks.push_back(static_cast<int>(std::max_element(p.begin() + lo, p.begin() + hi + 1) - p.begin()));
         return;
     }
-    // Candidates are marked branch-free (vectorised), then collected eight bins at a time:
+    // Candidates are marked branch-free (vectorised), then collected four bins at a time:
     // almost no bin is a peak, and a data-dependent branch per bin costs more than the test.
-    // Eight spare zero bytes let the collection read whole words past `hi`.
-    m_mask.resize(static_cast<std::size_t>(hi - lo + 1 + 8));
-    std::fill(m_mask.end() - 8, m_mask.end(), std::uint8_t{0});
+    // Spare zero flags let the collection read whole groups past `hi`.
+    m_mask.resize(static_cast<std::size_t>(hi - lo + 1 + 4));
+    std::fill(m_mask.end() - 4, m_mask.end(), 0u);
     if (m_config.mode == DetectorMode::Cfar) {
         m_cfar.thresholds(p, lo, hi, m_threshold);
         kernels::peakMask(p.data(), p.data(), m_threshold.data(), 0.0f, lo, hi, m_mask.data());
     } else {
         kernels::peakMask(p.data(), s.db.data(), nullptr, static_cast<float>(m_config.thresholdDb), lo, hi, m_mask.data());
     }
-    for (std::size_t base = 0; base + 8 <= m_mask.size(); base += 8) {
-        std::uint64_t word;
-        std::memcpy(&word, m_mask.data() + base, sizeof word);
-        while (word) {
-            const int byte = std::countr_zero(word) / 8;
-            m_peaks.push_back(lo + static_cast<int>(base) + byte);
-            word &= ~(0xFFull << (8 * byte));
+    for (std::size_t base = 0; base + 4 <= m_mask.size(); base += 4) {
+        const std::uint32_t *flags = m_mask.data() + base;
+        if ((flags[0] | flags[1] | flags[2] | flags[3]) == 0)
+            continue;
+        for (int j = 0; j < 4; ++j) {
+            if (flags[j])
+                m_peaks.push_back(lo + static_cast<int>(base) + j);
         }
     }
 }

@@ -31,7 +31,7 @@ private:
     double m_binM = 0;
     std::vector<int> m_peaks;
     std::vector<float> m_threshold;
-    std::vector<std::uint8_t> m_mask;
+    std::vector<std::uint32_t> m_mask;
     std::vector<Target> m_targets;
 };
 

@@ -47,12 +47,11 @@ RADAR_CLONES void powerToDb(const float *power, std::size_t n, float *out)
         out[k] = fastPowerToDb(power[k]);
 }
 
-RADAR_CLONES void addShifted(float *level, int count, int span)
+RADAR_CLONES void addShifted(const float *__restrict in, int count, int span, float *__restrict out)
 {
-    // Reads run ahead of writes by `span`, so the in-place update is a plain vector loop.
-    const float *ahead = level + span;
+    const float *ahead = in + span;
     for (int i = 0; i < count; ++i)
-        level[i] += ahead[i];
+        out[i] = in[i] + ahead[i];
 }
 
 RADAR_CLONES void combineWindows(const float *box, int first, int last, int before, int after, const float *factor,
@@ -63,14 +62,14 @@ RADAR_CLONES void combineWindows(const float *box, int first, int last, int befo
 }
 
 RADAR_CLONES void peakMask(const float *power, const float *level, const float *threshold, float thresholdScalar,
-                           int lo, int hi, std::uint8_t *mask)
+                           int lo, int hi, std::uint32_t *mask)
 {
     if (threshold) {
         for (int i = lo; i <= hi; ++i)
-            mask[i - lo] = (level[i] > threshold[i]) & (power[i] > power[i - 1]) & (power[i] >= power[i + 1]);
+            mask[i - lo] = static_cast<std::uint32_t>((level[i] > threshold[i]) & (power[i] > power[i - 1]) & (power[i] >= power[i + 1]));
     } else {
         for (int i = lo; i <= hi; ++i)
-            mask[i - lo] = (level[i] > thresholdScalar) & (power[i] > power[i - 1]) & (power[i] >= power[i + 1]);
+            mask[i - lo] = static_cast<std::uint32_t>((level[i] > thresholdScalar) & (power[i] > power[i - 1]) & (power[i] >= power[i + 1]));
     }
 }
 
