@@ -40,10 +40,9 @@ IfProcessor::IfProcessor(const RadarConfig &config) : m_config(config), m_derive
     const double coherent = std::accumulate(m_window.begin(), m_window.end(), 0.0);
     const double scale = 2.0 / (coherent * kAdcFullScaleCode);
     m_powerScale = static_cast<float>(scale * scale);
-    const int fftLength = std::max(2, m_windowLength * config.processing.padding);
     // Per-ramp segments are padded to the whole capture's FFT length so that every mode shares
     // the protocol's range axis (bin i at i * bin_m).
-    const int length = perRamp ? std::max(m_derived.fftLength, fftLength) : m_derived.fftLength;
+    const int length = m_derived.fftLength;
     m_plan = FftPlan(length);
     m_time = FftBuffer<float>(static_cast<std::size_t>(length));
     m_freq = FftBuffer<std::complex<float>>(static_cast<std::size_t>(length / 2 + 1));
