@@ -1341,6 +1341,10 @@
         <source>the radar runs config_id %1 but kept its own value of %2</source>
         <translation>radar běží s config_id %1, ale ponechal si vlastní hodnotu %2</translation>
     </message>
+    <message>
+        <source>the radar runs it as config_id %1; %2 apply to the workbench's own processing only (the server has no command for them)</source>
+        <translation>radar s ní běží jako config_id %1; %2 platí jen pro vlastní zpracování ve workbenchi (server pro ně nemá příkaz)</translation>
+    </message>
 </context>
 <context>
     <name>radar::workbench::StatusIndicators</name>

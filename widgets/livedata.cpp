@@ -24,6 +24,30 @@ void LiveData::setConfiguration(const RadarConfig &config, std::uint32_t configI
         m_known.erase(m_known.begin());
 }
 
+LiveData::LocalProcessing LiveData::localPart(const RadarConfig &c)
+{
+    return {c.processing.ramps, c.detector.cfarKind, c.detector.guardCells, c.detector.trainingCells,
+            c.detector.falseAlarmProbability, c.detector.osRank, c.detector.bandOnly};
+}
+
+RadarConfig LiveData::withLocal(RadarConfig c, const LocalProcessing &l)
+{
+    c.processing.ramps = l.ramps;
+    c.detector.cfarKind = l.cfarKind;
+    c.detector.guardCells = l.guardCells;
+    c.detector.trainingCells = l.trainingCells;
+    c.detector.falseAlarmProbability = l.falseAlarmProbability;
+    c.detector.osRank = l.osRank;
+    c.detector.bandOnly = l.bandOnly;
+    return c;
+}
+
+void LiveData::setLocalProcessing(const std::optional<LocalProcessing> &local)
+{
+    m_local = local;
+    m_haveProcessor = false; // the next frame rebuilds the processor with it
+}
+
 void LiveData::pushFrames(const std::vector<Frame> &frames)
 {
     for (const Frame &frame : frames) {
@@ -63,6 +87,12 @@ bool LiveData::selectConfiguration(std::uint32_t configId, std::size_t samples)
     if (it == m_known.end() || !validate(it->second.config).empty())
         return false;
     m_config = it->second.config;
+    if (m_local) {
+        // Per-ramp processing may not fit every configuration: then the frames' own settings.
+        const RadarConfig local = withLocal(m_config, *m_local);
+        if (validate(local).empty())
+            m_config = local;
+    }
     m_derived = it->second.derived;
     m_configId = configId;
     m_processor = std::make_unique<IfProcessor>(m_config);

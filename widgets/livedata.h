@@ -29,6 +29,22 @@ public:
     void setConfiguration(const RadarConfig &config, std::uint32_t configId, const DerivedParams &derived) override;
     void pushFrames(const std::vector<Frame> &frames) override;
 
+    // Processing settings the server has no command for (ramp processing and the CFAR's
+    // details) apply to the workbench's own processing: they override the frames'
+    // configuration here. nullopt = use the frames' configuration as it is.
+    struct LocalProcessing {
+        RampProcessing ramps = RampProcessing::WholeCapture;
+        CfarKind cfarKind = CfarKind::CellAveraging;
+        int guardCells = 2;
+        int trainingCells = 8;
+        double falseAlarmProbability = 1.0e-4;
+        int osRank = 0;
+        bool bandOnly = true;
+    };
+    void setLocalProcessing(const std::optional<LocalProcessing> &local);
+    static LocalProcessing localPart(const RadarConfig &config);
+    static RadarConfig withLocal(RadarConfig config, const LocalProcessing &local);
+
     // Starts the counters afresh (a new connection).
     void resetCounters();
 
@@ -74,6 +90,7 @@ private:
 
     std::map<std::uint32_t, Entry> m_known;
     std::optional<std::uint32_t> m_latestGiven;
+    std::optional<LocalProcessing> m_local;
     std::unique_ptr<IfProcessor> m_processor;
     std::unique_ptr<Detector> m_detector;
     RadarConfig m_config;

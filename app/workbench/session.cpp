@@ -151,16 +151,25 @@ void Session::onConfig(const RadarConfig &config, quint32 configId, const Derive
         // The server may take a command and still run something else (a setting it does not
         // have): say which fields did not arrive instead of claiming success.
         const nlohmann::json asked = toJson(m_applyRequested), runs = toJson(config);
-        QStringList kept;
-        for (auto it = asked.begin(); it != asked.end(); ++it)
-            if (it.key() != "step" && runs.value(it.key(), nlohmann::json()) != it.value())
-                kept << QString::fromStdString(it.key());
-        if (kept.isEmpty())
-            emit applyFinished(true, tr("the radar runs it as config_id %1").arg(configId));
-        else
+        static const QStringList localKeys{"ramps", "cfar_kind", "guard_cells", "training_cells", "pfa", "os_rank", "band_only"};
+        QStringList kept, local;
+        for (auto it = asked.begin(); it != asked.end(); ++it) {
+            const QString key = QString::fromStdString(it.key());
+            if (key == QLatin1String("step") || runs.value(it.key(), nlohmann::json()) == it.value())
+                continue;
+            (localKeys.contains(key) ? local : kept) << key;
+        }
+        if (!kept.isEmpty())
             emit applyFinished(false, tr("the radar runs config_id %1 but kept its own value of %2")
                                           .arg(configId)
                                           .arg(kept.join(QStringLiteral(", "))));
+        else if (!local.isEmpty())
+            emit applyFinished(true, tr("the radar runs it as config_id %1; %2 apply to the workbench's own processing "
+                                        "only (the server has no command for them)")
+                                         .arg(configId)
+                                         .arg(local.join(QStringLiteral(", "))));
+        else
+            emit applyFinished(true, tr("the radar runs it as config_id %1").arg(configId));
     }
     if (changed)
         emit serverConfigChanged(config, configId, derived);
@@ -193,6 +202,8 @@ void Session::apply(const RadarConfig &config)
 {
     m_applyPending = true;
     m_applyRequested = config;
+    // What the server cannot hold, the workbench's processing does.
+    m_data.setLocalProcessing(widgets::LiveData::localPart(config));
     m_client.applyConfig(config);
 }
 

@@ -179,10 +179,14 @@ TEST(EndToEnd, ASettingTheRadarDidNotTakeIsNamed)
     ASSERT_TRUE(applied.count() > 0 || applied.wait(10000));
     const bool ok = applied.at(0).at(0).toBool();
     const QString text = applied.at(0).at(1).toString();
-    // Either the whole configuration arrived, or the answer names exactly what did not.
-    EXPECT_EQ(ok, *session.serverConfig() == c) << text.toStdString();
-    if (!ok)
-        EXPECT_TRUE(text.contains("kept its own value") && text.contains("guard_cells")) << text.toStdString();
+    EXPECT_TRUE(ok) << text.toStdString();
+    if (session.serverConfig()->detector.guardCells != 4) {
+        // The server has no command for it: the answer says so, and the workbench's own
+        // processing uses it for the frames from now on.
+        EXPECT_TRUE(text.contains("guard_cells") && text.contains("own processing")) << text.toStdString();
+    }
+    ASSERT_TRUE(waitFor([&] { return session.data()->newestFrame().configId == session.serverConfigId(); }, 10000));
+    EXPECT_EQ(session.data()->config().detector.guardCells, 4);
     EXPECT_EQ(session.serverConfig()->processing.padding, 2);
     session.stop();
 }

@@ -73,3 +73,30 @@ TEST(LiveData, PausedWaterfallKeepsItsRowsButTracesGoOn)
     EXPECT_EQ(data.waterfall().rows(), 1);
     EXPECT_EQ(data.traces().frames(), 3);
 }
+
+TEST(LiveData, LocalProcessingOverridesWhatTheServerCannotHold)
+{
+    LiveData data;
+    RadarConfig config;
+    data.setConfiguration(config, 1, derive(config));
+    data.pushFrames({test::toneFrame(config, 4.0, 1, 1)});
+    EXPECT_EQ(data.config().detector.guardCells, 2);
+    RadarConfig wanted = config;
+    wanted.detector.guardCells = 5;
+    wanted.detector.cfarKind = CfarKind::OrderedStatistic;
+    data.setLocalProcessing(LiveData::localPart(wanted));
+    data.pushFrames({test::toneFrame(config, 4.0, 2, 1)});
+    EXPECT_EQ(data.config().detector.guardCells, 5);
+    EXPECT_EQ(data.config().detector.cfarKind, CfarKind::OrderedStatistic);
+    EXPECT_EQ(data.config().adc.samples, config.adc.samples); // the frames' own part stays
+    EXPECT_FALSE(data.targets().empty());
+    // A local setting that does not validate with the frames' configuration is not used.
+    RadarConfig bad = config;
+    bad.detector.trainingCells = 1000;
+    data.setLocalProcessing(LiveData::localPart(bad));
+    data.pushFrames({test::toneFrame(config, 4.0, 3, 1)});
+    EXPECT_EQ(data.config().detector.trainingCells, config.detector.trainingCells);
+    data.setLocalProcessing(std::nullopt);
+    data.pushFrames({test::toneFrame(config, 4.0, 4, 1)});
+    EXPECT_EQ(data.config(), config);
+}
