@@ -1,6 +1,5 @@
 #include "radarclient.h"
 
-#include "configcommands.h"
 #include "configjson.h"
 #include "framecodec.h"
 #include "validation.h"
@@ -461,10 +460,11 @@ void RadarClient::applyConfig(const radar::RadarConfig &config)
         emit commandFailed(QStringLiteral("CONF"), errors.front().scpiCode, QString::fromStdString(radar::joinMessages(errors)));
         return;
     }
-    // The server validates each command on its own: send them in an order that keeps every
-    // intermediate configuration valid.
-    for (const std::string &c : configCommands(d->config, config))
-        sendCommand(QString::fromStdString(c));
+    // One CONF:ALL change (the server's extension): validated once, applied at one acquisition
+    // boundary with one config_id, and it carries the settings that have no command of their
+    // own (ramps, CFAR kind and cells, pfa, OS rank, band only). The JSON has no quote marks
+    // of the SCPI kind, so it goes inside one string parameter as it is.
+    sendCommand(QStringLiteral("CONF:ALL '%1'").arg(QString::fromStdString(radar::toJson(config).dump())));
     requestConfig();
 }
 
