@@ -163,18 +163,19 @@ Json toJson(const DerivedParams &d)
 std::vector<FieldError> fromJson(const Json &json, const RadarConfig &base, RadarConfig &out)
 {
     if (!json.is_object())
-        return {{"", -104, "a configuration must be a JSON object"}};
+        return {{"", -104, "a configuration must be a JSON object", "not_object", {}}};
     RadarConfig candidate = base;
     std::vector<FieldError> errors;
     for (const auto &[key, value] : json.items()) {
         const auto it = fieldSpecs().find(key);
         if (it == fieldSpecs().end()) {
             if (!isInformativeKey(key))
-                errors.push_back({key, -108, "unknown configuration key \"" + key + "\""});
+                errors.push_back({key, -108, "unknown configuration key \"" + key + "\"", "unknown_key", {key}});
             continue;
         }
         if (!it->second.set(value, candidate))
-            errors.push_back({key, -104, key + ": " + value.dump() + " is not valid; expected " + it->second.allowed});
+            errors.push_back({key, -104, key + ": " + value.dump() + " is not valid; expected " + it->second.allowed, "type",
+                              {key, value.dump(), it->second.allowed}});
     }
     if (errors.empty())
         errors = validate(candidate);

@@ -6,21 +6,53 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 
 namespace radar {
 namespace {
 
-std::string format(const char *fmt, auto... args)
+std::string argText(const char *v) { return v; }
+std::string argText(double v)
 {
-    char text[256];
-    std::snprintf(text, sizeof text, fmt, args...);
+    char text[64];
+    std::snprintf(text, sizeof text, "%.6g", v);
     return text;
+}
+// A value with a fixed number of decimals, for messages that need it (GHz, ramps).
+std::string fixed(double v, int decimals)
+{
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, v);
+    return text;
+}
+
+template <typename T>
+    requires std::is_integral_v<T>
+std::string argText(T v)
+{
+    return std::to_string(v);
+}
+
+// Appends an error: the English message from `fmt`, and the rule with the same arguments as
+// text, in the same order, so that a GUI can say it in another language. Doubles print as
+// %.6g, the way `fmt` must print them too; other precisions are passed as strings.
+void add(std::vector<FieldError> &errors, const char *field, int code, const char *rule, const char *fmt, auto... args)
+{
+    char text[320];
+    std::snprintf(text, sizeof text, fmt, args...);
+    FieldError e;
+    e.field = field;
+    e.scpiCode = code;
+    e.message = text;
+    e.rule = rule;
+    e.args = {argText(args)...};
+    errors.push_back(std::move(e));
 }
 
 void checkIntRange(std::vector<FieldError> &errors, const char *field, const char *label, long value, long lo, long hi)
 {
     if (value < lo || value > hi)
-        errors.push_back({field, -222, format("%s %ld is out of range; allowed %ld to %ld", label, value, lo, hi)});
+        add(errors, field, -222, "range", "%s %ld is out of range; allowed %ld to %ld", label, value, lo, hi);
 }
 
 void validateDds(const DdsConfig &dds, std::vector<FieldError> &errors)
@@ -28,31 +60,30 @@ void validateDds(const DdsConfig &dds, std::vector<FieldError> &errors)
     checkIntRange(errors, "slope", "SLOPE", dds.slope, ConfigLimits::slopeMin, ConfigLimits::slopeMax);
     checkIntRange(errors, "nincr", "NINCR", dds.nincr, ConfigLimits::nincrMin, ConfigLimits::nincrMax);
     if (!std::isfinite(dds.bandwidthHz) || dds.bandwidthHz <= 0) {
-        errors.push_back({"bandwidth_hz", -222, "bandwidth must be a positive number of Hz"});
+        add(errors, "bandwidth_hz", -222, "positive", "bandwidth must be a positive number of Hz");
         return;
     }
     if (dds.nincr < ConfigLimits::nincrMin || dds.nincr > ConfigLimits::nincrMax)
         return; // STEP and band checks need a valid NINCR
     const double stepExact = dds.bandwidthHz / (dds.nincr * kDdsFrequencyUnitHz);
     if (std::round(stepExact) < 1) {
-        errors.push_back({"bandwidth_hz", -221,
-                          format("bandwidth %.6g Hz with NINCR %d gives STEP 0; the smallest bandwidth is %.6g Hz "
-                                 "(NINCR x 6103.515625 Hz, STEP 1)",
-                                 dds.bandwidthHz, dds.nincr, dds.nincr * kDdsFrequencyUnitHz)});
+        add(errors, "bandwidth_hz", -221, "step_zero",
+            "bandwidth %.6g Hz with NINCR %d gives STEP 0; the smallest bandwidth is %.6g Hz (NINCR x 6103.515625 Hz, "
+            "STEP 1)",
+            dds.bandwidthHz, dds.nincr, dds.nincr * kDdsFrequencyUnitHz);
         return;
     }
     const double realBw = dds.nincr * std::round(stepExact) * kDdsFrequencyUnitHz;
     const double start = dds.fstart * kDdsFrequencyUnitHz;
     if (realBw > kBandHighHz - kBandLowHz) {
-        errors.push_back({"bandwidth_hz", -222,
-                          format("bandwidth %.6g Hz exceeds the 250 MHz ISM band (24.000-24.250 GHz)", realBw)});
+        add(errors, "bandwidth_hz", -222, "band_width", "bandwidth %.6g Hz exceeds the 250 MHz ISM band (24.000-24.250 GHz)",
+            realBw);
     } else if (dds.fstart < ConfigLimits::fstartMin() || start + realBw > kBandHighHz + 1e-3) {
-        errors.push_back({"fstart", dds.fstart < ConfigLimits::fstartMin() ? -222 : -221,
-                          format("FSTART %lld sweeps %.6f-%.6f GHz, outside the 24.000-24.250 GHz band; allowed "
-                                 "FSTART %lld to %lld for this bandwidth",
-                                 static_cast<long long>(dds.fstart), start / 1e9, (start + realBw) / 1e9,
-                                 static_cast<long long>(ConfigLimits::fstartMin()),
-                                 static_cast<long long>(ConfigLimits::fstartMax(realBw)))});
+        add(errors, "fstart", dds.fstart < ConfigLimits::fstartMin() ? -222 : -221, "band",
+            "FSTART %lld sweeps %s-%s GHz, outside the 24.000-24.250 GHz band; allowed FSTART %lld to %lld for this "
+            "bandwidth",
+            static_cast<long long>(dds.fstart), fixed(start / 1e9, 6).c_str(), fixed((start + realBw) / 1e9, 6).c_str(),
+            static_cast<long long>(ConfigLimits::fstartMin()), static_cast<long long>(ConfigLimits::fstartMax(realBw)));
     }
 }
 
@@ -60,18 +91,16 @@ void validateAdc(const AdcConfig &adc, std::vector<FieldError> &errors)
 {
     checkIntRange(errors, "divider", "divider", adc.divider, ConfigLimits::dividerMin, ConfigLimits::dividerMax);
     if (adc.samples < ConfigLimits::samplesMin) {
-        errors.push_back({"samples", -222,
-                          format("samples %d is below the minimum of %d", adc.samples, ConfigLimits::samplesMin)});
+        add(errors, "samples", -222, "minimum", "samples %d is below the minimum of %d", adc.samples,
+            ConfigLimits::samplesMin);
         return;
     }
     const long raw = static_cast<long>(adc.samples) * adc.divider;
     const bool dividerValid = adc.divider >= ConfigLimits::dividerMin && adc.divider <= ConfigLimits::dividerMax;
     if (dividerValid && raw > kCaptureBufferSamples) {
-        errors.push_back({"samples", -222,
-                          format("samples %d x divider %d = %ld exceeds the %d-sample capture buffer; allowed "
-                                 "at most %d samples with divider %d",
-                                 adc.samples, adc.divider, raw, kCaptureBufferSamples,
-                                 kCaptureBufferSamples / adc.divider, adc.divider)});
+        add(errors, "samples", -222, "buffer",
+            "samples %d x divider %d = %ld exceeds the %d-sample capture buffer; allowed at most %d samples with divider %d",
+            adc.samples, adc.divider, raw, kCaptureBufferSamples, kCaptureBufferSamples / adc.divider, adc.divider);
     }
 }
 
@@ -84,17 +113,16 @@ void validateDetector(const DetectorConfig &det, std::vector<FieldError> &errors
 {
     if (!std::isfinite(det.thresholdDb) || det.thresholdDb < ConfigLimits::thresholdMinDb ||
         det.thresholdDb > ConfigLimits::thresholdMaxDb) {
-        errors.push_back({"threshold_db", -222,
-                          format("threshold %g dB is out of range; allowed %g to %g dB", det.thresholdDb,
-                                 ConfigLimits::thresholdMinDb, ConfigLimits::thresholdMaxDb)});
+        const auto dB = [](double v) { return argText(v) + " dB"; };
+        add(errors, "threshold_db", -222, "range", "%s %s is out of range; allowed %s to %s", "threshold",
+            dB(det.thresholdDb).c_str(), dB(ConfigLimits::thresholdMinDb).c_str(), dB(ConfigLimits::thresholdMaxDb).c_str());
     }
     checkIntRange(errors, "guard_cells", "guard cells", det.guardCells, 0, ConfigLimits::guardMax);
     checkIntRange(errors, "training_cells", "training cells", det.trainingCells, ConfigLimits::trainingMin,
                   ConfigLimits::trainingMax);
     if (!(det.falseAlarmProbability >= ConfigLimits::pfaMin && det.falseAlarmProbability <= ConfigLimits::pfaMax)) {
-        errors.push_back({"pfa", -222,
-                          format("false-alarm probability %g is out of range; allowed %g to %g",
-                                 det.falseAlarmProbability, ConfigLimits::pfaMin, ConfigLimits::pfaMax)});
+        add(errors, "pfa", -222, "range", "%s %g is out of range; allowed %g to %g", "false-alarm probability",
+            det.falseAlarmProbability, ConfigLimits::pfaMin, ConfigLimits::pfaMax);
     }
     checkIntRange(errors, "os_rank", "OS-CFAR rank", det.osRank, 0, 2L * det.trainingCells);
 }
@@ -106,14 +134,13 @@ void validateCombination(const RadarConfig &config, std::vector<FieldError> &err
     if (config.processing.ramps == RampProcessing::PerRamp) {
         const DerivedParams d = derive(config);
         if (d.samplesPerRamp - d.transitionSamples < 8) {
-            errors.push_back({"ramps", -221,
-                              format("per-ramp processing needs at least 8 valid samples per ramp; this "
-                                     "configuration has %.1f samples per ramp and %d invalid",
-                                     d.samplesPerRamp, d.transitionSamples)});
+            add(errors, "ramps", -221, "ramp_samples",
+                "per-ramp processing needs at least 8 valid samples per ramp; this configuration has %s samples per "
+                "ramp and %d invalid",
+                fixed(d.samplesPerRamp, 1).c_str(), d.transitionSamples);
         } else if (d.rampsPerCapture < 0.95) {
-            errors.push_back({"ramps", -221,
-                              format("per-ramp processing needs at least one whole ramp; the capture holds %.2f",
-                                     d.rampsPerCapture)});
+            add(errors, "ramps", -221, "ramp_whole", "per-ramp processing needs at least one whole ramp; the capture holds %s",
+                fixed(d.rampsPerCapture, 2).c_str());
         }
     }
 }

@@ -12,7 +12,24 @@ namespace radar {
 struct FieldError {
     std::string field;   // "fstart", "samples", ... (see configjson.h for the JSON keys)
     int scpiCode = -222; // -222 data out of range, -221 settings conflict
-    std::string message;
+    std::string message; // English, for the protocol and the tools
+    // The rule broken and its arguments as text, in the order the English message uses them,
+    // so that a user interface can say the same in its own language:
+    //   range        label, value, lowest, highest
+    //   minimum      value, lowest
+    //   positive     (none)
+    //   step_zero    bandwidth Hz, NINCR, smallest bandwidth Hz
+    //   band_width   bandwidth Hz
+    //   band         FSTART, start GHz, end GHz, lowest FSTART, highest FSTART
+    //   buffer       samples, divider, raw samples, buffer size, most samples, divider
+    //   ramp_samples samples per ramp, invalid samples
+    //   ramp_whole   ramps per capture
+    // and from fromJson() (configjson.h):
+    //   not_object   (none)
+    //   unknown_key  key
+    //   type         key, value as JSON, what is expected
+    std::string rule;
+    std::vector<std::string> args;
 };
 
 std::vector<FieldError> validate(const RadarConfig &config);

@@ -2,6 +2,93 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="cs_CZ">
 <context>
+    <name>FieldErrorText</name>
+    <message>
+        <source>SLOPE</source>
+        <translation>SLOPE</translation>
+    </message>
+    <message>
+        <source>NINCR</source>
+        <translation>NINCR</translation>
+    </message>
+    <message>
+        <source>divider</source>
+        <translation>dělitel</translation>
+    </message>
+    <message>
+        <source>padding</source>
+        <translation>doplnění nulami</translation>
+    </message>
+    <message>
+        <source>threshold</source>
+        <translation>práh</translation>
+    </message>
+    <message>
+        <source>guard cells</source>
+        <translation>ochranné buňky</translation>
+    </message>
+    <message>
+        <source>training cells</source>
+        <translation>trénovací buňky</translation>
+    </message>
+    <message>
+        <source>false-alarm probability</source>
+        <translation>pravděpodobnost falešného poplachu</translation>
+    </message>
+    <message>
+        <source>OS-CFAR rank</source>
+        <translation>pořadí OS-CFAR</translation>
+    </message>
+    <message>
+        <source>%1 %2 is out of range; allowed %3 to %4</source>
+        <translation>%1 %2 je mimo rozsah; povoleno %3 až %4</translation>
+    </message>
+    <message>
+        <source>samples %1 is below the minimum of %2</source>
+        <translation>počet vzorků %1 je pod minimem %2</translation>
+    </message>
+    <message>
+        <source>bandwidth must be a positive number of Hz</source>
+        <translation>šířka pásma musí být kladný počet Hz</translation>
+    </message>
+    <message>
+        <source>bandwidth %1 Hz with NINCR %2 gives STEP 0; the smallest bandwidth is %3 Hz (NINCR x 6103.515625 Hz, STEP 1)</source>
+        <translation>šířka pásma %1 Hz s NINCR %2 dává STEP 0; nejmenší šířka pásma je %3 Hz (NINCR x 6103,515625 Hz, STEP 1)</translation>
+    </message>
+    <message>
+        <source>bandwidth %1 Hz exceeds the 250 MHz ISM band (24.000-24.250 GHz)</source>
+        <translation>šířka pásma %1 Hz přesahuje pásmo ISM 250 MHz (24,000–24,250 GHz)</translation>
+    </message>
+    <message>
+        <source>FSTART %1 sweeps %2-%3 GHz, outside the 24.000-24.250 GHz band; allowed FSTART %4 to %5 for this bandwidth</source>
+        <translation>FSTART %1 rozmítá %2–%3 GHz, mimo pásmo 24,000–24,250 GHz; pro tuto šířku pásma je povoleno FSTART %4 až %5</translation>
+    </message>
+    <message>
+        <source>samples %1 x divider %2 = %3 exceeds the %4-sample capture buffer; allowed at most %5 samples with divider %6</source>
+        <translation>vzorky %1 x dělitel %2 = %3 přesahuje záznamovou paměť o %4 vzorcích; s dělitelem %6 je povoleno nejvýše %5 vzorků</translation>
+    </message>
+    <message>
+        <source>per-ramp processing needs at least 8 valid samples per ramp; this configuration has %1 samples per ramp and %2 invalid</source>
+        <translation>zpracování po rampách potřebuje aspoň 8 platných vzorků na rampu; toto nastavení má %1 vzorků na rampu a %2 neplatné</translation>
+    </message>
+    <message>
+        <source>per-ramp processing needs at least one whole ramp; the capture holds %1</source>
+        <translation>zpracování po rampách potřebuje aspoň jednu celou rampu; záznam obsahuje %1</translation>
+    </message>
+    <message>
+        <source>a configuration must be a JSON object</source>
+        <translation>nastavení musí být objekt JSON</translation>
+    </message>
+    <message>
+        <source>unknown configuration key &quot;%1&quot;</source>
+        <translation>neznámý klíč nastavení &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>%1: %2 is not valid; expected %3</source>
+        <translation>%1: %2 není platné; očekáváno %3</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <source>no answer from %1:%2 within %3 ms</source>
@@ -16,7 +103,7 @@
         <translation>*IDN? selhalo: %1</translation>
     </message>
     <message>
-        <source>%1:%2 is not a Lambda radar server (*IDN? answered "%3")</source>
+        <source>%1:%2 is not a Lambda radar server (*IDN? answered &quot;%3&quot;)</source>
         <translation>%1:%2 není radarový server Lambda (*IDN? odpověděl „%3“)</translation>
     </message>
     <message>
@@ -44,7 +131,7 @@
         <translation>poškozený blok od serveru</translation>
     </message>
     <message>
-        <source>unexpected answer "%1"</source>
+        <source>unexpected answer &quot;%1&quot;</source>
         <translation>neočekávaná odpověď „%1“</translation>
     </message>
 </context>
@@ -59,7 +146,7 @@
         <translation>nepřipojeno</translation>
     </message>
     <message>
-        <source>the server's configuration is not a JSON object with config_id</source>
+        <source>the server&apos;s configuration is not a JSON object with config_id</source>
         <translation>konfigurace serveru není objekt JSON s config_id</translation>
     </message>
     <message>
@@ -85,15 +172,15 @@
 <context>
     <name>radar::widgets::ConnectionModel</name>
     <message>
-        <source>Address "%1" is not HOST:PORT, e.g. 127.0.0.1:5025</source>
+        <source>Address &quot;%1&quot; is not HOST:PORT, e.g. 127.0.0.1:5025</source>
         <translation>Adresa „%1“ není ve tvaru HOST:PORT, např. 127.0.0.1:5025</translation>
     </message>
     <message>
-        <source>Port "%1" is not allowed; use a number 1-65535</source>
+        <source>Port &quot;%1&quot; is not allowed; use a number 1-65535</source>
         <translation>Port „%1“ není přípustný; použijte číslo 1–65535</translation>
     </message>
     <message>
-        <source>Host "%1" is not a host name or address (IPv6 goes in brackets: [::1]:5025)</source>
+        <source>Host &quot;%1&quot; is not a host name or address (IPv6 goes in brackets: [::1]:5025)</source>
         <translation>„%1“ není název ani adresa počítače (IPv6 patří do hranatých závorek: [::1]:5025)</translation>
     </message>
     <message>
@@ -353,7 +440,7 @@
         <translation>Výchozí</translation>
     </message>
     <message>
-        <source>The protocol's defaults, the thesis' best combination</source>
+        <source>The protocol&apos;s defaults, the thesis&apos; best combination</source>
         <translation>Výchozí hodnoty protokolu, nejlepší kombinace z diplomové práce</translation>
     </message>
     <message>
@@ -525,7 +612,7 @@
         <translation>Pravděpodobnost falešného poplachu CFAR, např. 1e-4</translation>
     </message>
     <message>
-        <source>false-alarm probability "%1" is not a number; use e.g. 1e-4</source>
+        <source>false-alarm probability &quot;%1&quot; is not a number; use e.g. 1e-4</source>
         <translation>pravděpodobnost falešného poplachu „%1“ není číslo; zadejte např. 1e-4</translation>
     </message>
     <message>
@@ -621,7 +708,7 @@
         <translation>Export…</translation>
     </message>
     <message>
-        <source>Put the preset's values into the fields; Apply sends them</source>
+        <source>Put the preset&apos;s values into the fields; Apply sends them</source>
         <translation>Vloží hodnoty předvolby do polí; Použít je odešle</translation>
     </message>
     <message>
@@ -705,7 +792,7 @@
         <translation>Název předvolby:</translation>
     </message>
     <message>
-        <source>Preset "%1" saved in %2</source>
+        <source>Preset &quot;%1&quot; saved in %2</source>
         <translation>Předvolba „%1“ uložena do %2</translation>
     </message>
     <message>
@@ -756,7 +843,7 @@
         <translation>Rychlé snímky (poloviční záznam)</translation>
     </message>
     <message>
-        <source>Preset name "%1" is not allowed; use 1-64 letters, digits, spaces, '.', '+', '-' or '_', starting with a letter or digit</source>
+        <source>Preset name &quot;%1&quot; is not allowed; use 1-64 letters, digits, spaces, &apos;.&apos;, &apos;+&apos;, &apos;-&apos; or &apos;_&apos;, starting with a letter or digit</source>
         <translation>Název předvolby „%1“ není přípustný; použijte 1–64 písmen, číslic, mezer, „.“, „+“, „-“ nebo „_“, na začátku písmeno nebo číslici</translation>
     </message>
     <message>
@@ -1342,7 +1429,7 @@
         <translation>radar běží s config_id %1, ale ponechal si vlastní hodnotu %2</translation>
     </message>
     <message>
-        <source>the radar runs it as config_id %1; %2 apply to the workbench's own processing only (the server has no command for them)</source>
+        <source>the radar runs it as config_id %1; %2 apply to the workbench&apos;s own processing only (the server has no command for them)</source>
         <translation>radar s ní běží jako config_id %1; %2 platí jen pro vlastní zpracování ve workbenchi (server pro ně nemá příkaz)</translation>
     </message>
 </context>

@@ -12,6 +12,7 @@ add_library(radar_widgets STATIC
   connectionmodel.cpp
   connectionpanel.cpp
   devicespanel.cpp
+  fielderrortext.cpp
   livedata.cpp
   parametermodel.cpp
   parameterpanel.cpp

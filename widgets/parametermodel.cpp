@@ -1,6 +1,7 @@
 #include "parametermodel.h"
 
 #include "configjson.h"
+#include "fielderrortext.h"
 
 #include <nlohmann/json.hpp>
 
@@ -49,7 +50,7 @@ QString ParameterModel::errorFor(const QString &field) const
     QStringList messages;
     for (const FieldError &e : m_errors)
         if (QString::fromStdString(e.field) == field)
-            messages << QString::fromStdString(e.message);
+            messages << FieldErrorText::text(e);
     return messages.join(QStringLiteral("; "));
 }
 
@@ -57,7 +58,7 @@ QString ParameterModel::allMessages() const
 {
     QStringList lines;
     for (const FieldError &e : m_errors)
-        lines << QString::fromStdString(e.message);
+        lines << FieldErrorText::text(e);
     return lines.join(QLatin1Char('\n'));
 }
 

@@ -1,5 +1,7 @@
 #include "presetstore.h"
 
+#include "fielderrortext.h"
+
 #include "configjson.h"
 #include "validation.h"
 
@@ -83,7 +85,7 @@ bool PresetStore::saveFile(const QString &path, const RadarConfig &config, QStri
     const auto problems = validate(config);
     if (!problems.empty()) {
         error = tr("The configuration is not valid and was not saved: %1")
-                    .arg(QString::fromStdString(joinMessages(problems)));
+                    .arg(FieldErrorText::join(problems));
         return false;
     }
     QFile file(path);
@@ -120,7 +122,7 @@ bool PresetStore::loadFile(const QString &path, RadarConfig &out, QString &error
     }
     const auto problems = fromJson(settings, RadarConfig{}, out);
     if (!problems.empty()) {
-        error = tr("%1: %2").arg(QFileInfo(path).fileName(), QString::fromStdString(joinMessages(problems)));
+        error = tr("%1: %2").arg(QFileInfo(path).fileName(), FieldErrorText::join(problems));
         return false;
     }
     return true;

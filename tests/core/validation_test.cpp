@@ -56,7 +56,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "samples 4096 x divider 8 = 32768 exceeds the 16384-sample capture buffer"},
         BadField{"PaddingZero", [](RadarConfig &c) { c.processing.padding = 0; }, "padding", -222, "padding 0 is out of range; allowed 1 to 16"},
         BadField{"PaddingHigh", [](RadarConfig &c) { c.processing.padding = 17; }, "padding", -222, "allowed 1 to 16"},
-        BadField{"ThresholdHuge", [](RadarConfig &c) { c.detector.thresholdDb = 80; }, "threshold_db", -222, "allowed -200 to 50 dB"},
+        BadField{"ThresholdHuge", [](RadarConfig &c) { c.detector.thresholdDb = 80; }, "threshold_db", -222, "allowed -200 dB to 50 dB"},
         BadField{"GuardHigh", [](RadarConfig &c) { c.detector.guardCells = 33; }, "guard_cells", -222, "allowed 0 to 32"},
         BadField{"TrainingZero", [](RadarConfig &c) { c.detector.trainingCells = 0; }, "training_cells", -222, "allowed 1 to 64"},
         BadField{"PfaOne", [](RadarConfig &c) { c.detector.falseAlarmProbability = 1.0; }, "pfa", -222, "false-alarm probability 1 is out of range"},
@@ -85,4 +85,20 @@ TEST(Validation, LimitsOfTheBandFollowTheBandwidth)
     c.dds.bandwidthHz = 125e6;
     c.dds.fstart = ConfigLimits::fstartMax(derive(c).bandwidthHz);
     EXPECT_TRUE(validate(c).empty()) << joinMessages(validate(c));
+}
+
+TEST(Validation, ErrorsCarryTheirRuleAndArgumentsForTranslation)
+{
+    RadarConfig c;
+    c.adc.samples = 4096;
+    auto errors = validate(c);
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_EQ(errors[0].rule, "buffer");
+    EXPECT_EQ(errors[0].args, (std::vector<std::string>{"4096", "8", "32768", "16384", "2048", "8"}));
+    c = RadarConfig{};
+    c.dds.slope = 2000;
+    errors = validate(c);
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_EQ(errors[0].rule, "range");
+    EXPECT_EQ(errors[0].args, (std::vector<std::string>{"SLOPE", "2000", "1", "1023"}));
 }

@@ -3,6 +3,7 @@ radar_add_test_suite(widgets_tests
     qtenvironment.cpp
     colormap_test.cpp
     connectionmodel_test.cpp
+    fielderrortext_test.cpp
     livedata_test.cpp
     panels_test.cpp
     parametermodel_test.cpp
