@@ -1,6 +1,6 @@
 #include "radarmapper.h"
 
-#include "fastmath.h"
+#include "fastpow.h"
 #include "updaterules.h"
 
 #include <algorithm>

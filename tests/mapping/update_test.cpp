@@ -1,7 +1,7 @@
 // The per-cell update of eqs. 5.4-5.6, normals (5.1.1) and confidence limiting (5.1.2), both
 // as rules and end to end through the engine.
 
-#include "fastmath.h"
+#include "fastpow.h"
 #include "synthetic.h"
 #include "updaterules.h"
 
