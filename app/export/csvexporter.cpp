@@ -30,8 +30,7 @@ bool loadConfigs(const recording::RecordingReader &reader, std::map<std::uint32_
     for (const auto &c : reader.configs()) {
         const auto json = nlohmann::json::parse(c.json, nullptr, false);
         RadarConfig config;
-        const auto errors = json.is_object() ? fromJson(json, RadarConfig{}, config)
-                                             : std::vector<FieldError>{{"json", -224, "not a JSON object"}};
+        const auto errors = fromJson(json, RadarConfig{}, config); // a parse failure is not an object either
         if (!errors.empty()) {
             error = "config_id " + std::to_string(c.configId) + " in the recording is not a valid configuration: " +
                     joinMessages(errors);
