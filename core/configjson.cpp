@@ -146,6 +146,7 @@ Json toJson(const DerivedParams &d)
         {"bin_hz", d.binHz},
         {"range_per_hz_m", d.rangePerHzM},
         {"bin_m", d.binM},
+        {"range_resolution_m", d.rangeResolutionM},
         {"range_min_m", d.rangeMinM},
         {"range_max_m", d.rangeMaxM},
         {"unambiguous_range_m", d.unambiguousRangeM},

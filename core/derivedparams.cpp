@@ -55,6 +55,7 @@ DerivedParams derive(const RadarConfig &config)
     d.binHz = d.sampleRateHz / d.fftLength;                                // eq. 3.10
     d.rangePerHzM = kSpeedOfLight * d.sweepS / (2.0 * d.bandwidthHz);     // eq. 3.5
     d.binM = d.binHz * d.rangePerHzM;
+    d.rangeResolutionM = kSpeedOfLight / (2.0 * d.bandwidthHz);       // FMCW resolution c / 2B
     d.rangeMinM = kIfLowEdgeHz * d.rangePerHzM;
     d.rangeMaxM = std::min(kIfHighEdgeHz, d.sampleRateHz / 2.0) * d.rangePerHzM;
     d.unambiguousRangeM = kSpeedOfLight * d.sweepS / 2.0;                 // eq. 3.4

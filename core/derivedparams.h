@@ -22,6 +22,7 @@ struct DerivedParams {
     double binHz = 0;
     double rangePerHzM = 0;        // c T / (2 BW)
     double binM = 0;
+    double rangeResolutionM = 0;   // c / (2 BW): two targets closer than this merge
     double rangeMinM = 0;          // 1 kHz band edge
     double rangeMaxM = 0;          // lower of the 32 kHz edge and Nyquist
     double unambiguousRangeM = 0;  // c T / 2 (thesis eq. 3.4)

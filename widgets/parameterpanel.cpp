@@ -359,7 +359,7 @@ void ParameterPanel::updateDerived()
         // While the fields are invalid the numbers belong to the last valid configuration.
         label->setStyleSheet(stale ? QStringLiteral("color: gray;") : QString());
     };
-    set("resolution_m", tr("%1 cm").arg(number(100.0 * 299792458.0 / (2.0 * d.bandwidthHz), 2)));
+    set("resolution_m", tr("%1 cm").arg(number(100.0 * d.rangeResolutionM, 2)));
     set("bin_m", tr("%1 cm").arg(number(100.0 * d.binM, 2)));
     set("range_min_m", tr("%1 m").arg(number(d.rangeMinM, 3)));
     set("range_max_m", tr("%1 m").arg(number(d.rangeMaxM, 2)));

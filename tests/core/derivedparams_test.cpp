@@ -48,6 +48,7 @@ TEST(DerivedParams, EachValueFollowsItsFormula)
     const double perHz = 299792458.0 * t / (2 * bw);
     EXPECT_DOUBLE_EQ(d.rangePerHzM, perHz);
     EXPECT_DOUBLE_EQ(d.binM, fs / 2000 * perHz);
+    EXPECT_DOUBLE_EQ(d.rangeResolutionM, 299792458.0 / (2 * bw));
     EXPECT_DOUBLE_EQ(d.rangeMinM, 1000 * perHz);
     EXPECT_DOUBLE_EQ(d.rangeMaxM, 32000 * perHz); // Nyquist 59 kHz is above the band edge
     EXPECT_DOUBLE_EQ(d.unambiguousRangeM, 299792458.0 * t / 2);
