@@ -14,9 +14,7 @@ constexpr std::size_t kMaxTargets = 64;
 SubBinRefiner::Input refinerInput(const IfProcessor &p)
 {
     // Complex bins exist only for the whole capture; per-ramp spectra are power averages.
-    return p.config().processing.ramps == RampProcessing::WholeCapture || p.derived().rampsPerCapture < 0.95
-               ? SubBinRefiner::Input::Complex
-               : SubBinRefiner::Input::Power;
+    return p.perRamp() ? SubBinRefiner::Input::Power : SubBinRefiner::Input::Complex;
 }
 
 // CFAR cells are resolution cells: FFT bins per 1/T of the window actually used (the padding

@@ -32,7 +32,10 @@ int rampCount(const RadarConfig &c, const DerivedParams &d)
 
 IfProcessor::IfProcessor(const RadarConfig &config) : m_config(config), m_derived(derive(config))
 {
-    const bool perRamp = config.processing.ramps == RampProcessing::PerRamp && m_derived.rampsPerCapture >= 0.95;
+    // Per-ramp needs one whole ramp; validation refuses less, and this keeps an unvalidated
+    // configuration safe.
+    m_perRamp = config.processing.ramps == RampProcessing::PerRamp && m_derived.rampsPerCapture >= 0.95;
+    const bool perRamp = m_perRamp;
     m_windowLength = perRamp ? std::min(rampWindowLength(m_derived), config.adc.samples) : config.adc.samples;
     m_window = makeWindow(config.processing.window, m_windowLength);
     // A sine of amplitude A at a bin centre gives |X| = A * sum(w) / 2; normalise so that a
@@ -71,7 +74,7 @@ void IfProcessor::initSpectrum(Spectrum &s, bool withComplex) const
 const Spectrum &IfProcessor::process(std::span<const std::int16_t> codes)
 {
     const std::size_t n = std::min(codes.size(), m_samples.size());
-    if (m_spectrum.bins.empty()) {
+    if (m_perRamp) {
         for (std::size_t i = 0; i < n; ++i)
             m_samples[i] = codes[i];
         std::fill(m_samples.begin() + static_cast<std::ptrdiff_t>(n), m_samples.end(), 0.0f);

@@ -32,6 +32,7 @@ public:
     const RadarConfig &config() const { return m_config; }
     const DerivedParams &derived() const { return m_derived; }
     int windowLength() const { return m_windowLength; } // samples the window spans
+    bool perRamp() const { return m_perRamp; }            // per-ramp mode in effect
     std::vector<double> rangeAxis() const;               // metres per bin
 
 private:
@@ -44,6 +45,7 @@ private:
 
     RadarConfig m_config;
     DerivedParams m_derived;
+    bool m_perRamp = false;
     int m_windowLength = 0;
     std::vector<float> m_window;
     float m_powerScale = 0;    // normalises |X|^2 to full-scale power
