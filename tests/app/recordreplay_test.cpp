@@ -8,23 +8,15 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "waitfor.h"
+
 #include <gtest/gtest.h>
 
 using namespace radar;
 using namespace radar::workbench;
 
 namespace {
-bool waitFor(const std::function<bool()> &done, int timeoutMs)
-{
-    QElapsedTimer t;
-    t.start();
-    while (!done()) {
-        if (t.elapsed() > timeoutMs)
-            return false;
-        QTest::qWait(20);
-    }
-    return true;
-}
+using radar::test::waitFor;
 } // namespace
 
 TEST(RecordReplay, RecordedLiveFramesAndANoteReplayIntoTheLiveData)
