@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace radar::sim {
 namespace {
@@ -17,6 +18,22 @@ constexpr double kMinAmplitude = 1e-9;       // below the ADC's resolution by fa
 constexpr double kMinRangeM = 0.05;
 constexpr double kSampleHalfWidthM = 50.0;   // "large enough to fill the beam"
 constexpr double kSampleHeightM = 1000.0;
+
+constexpr double kScatterSpacingM = 0.25;  // diffuse scatterers along a rough surface
+constexpr double kScatterGainFloor = 0.05;  // beam gain below which a scatterer is left out (-13 dB; 96 % of the beam is inside)
+
+// The fixed random phase of scatterer j of surface i: a rough surface's speckle, the same on
+// every acquisition (splitmix64 finaliser of the pair).
+double scatterPhase(int surface, int j)
+{
+    std::uint64_t h = (static_cast<std::uint64_t>(surface) << 32) ^ static_cast<std::uint32_t>(j);
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdULL;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ULL;
+    h ^= h >> 33;
+    return 2.0 * kPi * static_cast<double>(h >> 11) * 0x1.0p-53;
+}
 
 double lobeK(double widthDeg)
 {
@@ -135,8 +152,13 @@ void EchoModel::surfaceEcho(const std::vector<Surface> &surfaces, int index, con
     const double lo = std::min(alphaA, alphaB), hi = std::max(alphaA, alphaB);
     const double footOffset = wrapPi(normal - pose.boresight); // boresight angle of the normal
     const double kSpec = m.specularK, floor = m.floor;
+    // A scene's surfaces are rough: their diffuse part comes from the whole strip the beam
+    // lights (diffuseEchoes). The SIMulation:SAMPle stays one echo with the floor included, as
+    // the materials procedure and its calibration assume a sample filling the beam head on.
+    const bool rough = s.kind != EchoKind::Sample;
+    const double diffuseHere = rough ? 0.0 : floor;
     auto response = [&](double alpha) {
-        return m_beam.azimuthGain(footOffset + alpha) * (floor + (1.0 - floor) * std::exp(-kSpec * alpha * alpha));
+        return m_beam.azimuthGain(footOffset + alpha) * (diffuseHere + (1.0 - floor) * std::exp(-kSpec * alpha * alpha));
     };
     // The surface answers from where the boresight meets it, at the material's response to the
     // boresight's incidence angle: exactly what the thesis' 6.2.2 procedure (the sensor aimed
@@ -151,7 +173,7 @@ void EchoModel::surfaceEcho(const std::vector<Surface> &surfaces, int index, con
     double z = pose.z;
     if (pose.z < s.bottom || pose.z > s.top) {
         z = std::clamp(pose.z, s.bottom, s.top);
-        g *= floor;
+        g = rough ? 0.0 : g * floor; // a rough surface's diffuse strip still answers
     }
     const double el = std::atan2(z - pose.z, horizontal) - pose.tilt;
     g *= m_beam.elevationGain(el);
@@ -162,11 +184,63 @@ void EchoModel::surfaceEcho(const std::vector<Surface> &surfaces, int index, con
     e.phaseRad = kPi;
     e.amplitude = surfaceAmplitude(range) * f.reflect[static_cast<std::size_t>(s.material)] * std::sqrt(g) *
                   transmission(surfaces, pose.p, pose.z, at, z, index, f);
-    if (e.amplitude < kMinAmplitude || g <= 0)
-        return;
-    e.rangeM = range;
-    e.x = at.x, e.y = at.y, e.z = z;
-    out.push_back(e);
+    if (e.amplitude >= kMinAmplitude && g > 0) {
+        e.rangeM = range;
+        e.x = at.x, e.y = at.y, e.z = z;
+        out.push_back(e);
+    }
+    if (rough)
+        diffuseEchoes(surfaces, index, pose, f, out);
+}
+
+void EchoModel::diffuseEchoes(const std::vector<Surface> &surfaces, int index, const Pose &pose, const MaterialFactors &f,
+                              std::vector<Echo> &out) const
+{
+    // Scatterers every 10 cm along the surface, each with its own range, beam gain and fixed
+    // random phase; each carries the diffuse floor times its share of the beam (the angle it
+    // subtends, weighted by the two-way gain, over the beam's integral), so a surface filling
+    // the beam returns the floor in total, spread over the ranges the beam lights. Seen at a
+    // high angle that is a low, wide plateau rather than a peak: the walls fade as in 6.2.2.
+    const Surface &s = surfaces[static_cast<std::size_t>(index)];
+    const double floor = m_responses[static_cast<std::size_t>(s.material)].floor;
+    const Vec2 along = s.b - s.a;
+    const double length = along.norm();
+    const Vec2 u = along * (1.0 / length);
+    const Vec2 normal(-u.y, u.x);
+    const double k = m_beam.azimuthCoefficient();
+    const double cosMax = std::cos(std::sqrt(std::log(1.0 / kScatterGainFloor) / k));
+    const Vec2 ahead(std::cos(pose.boresight), std::sin(pose.boresight));
+    const double beamIntegral = std::sqrt(kPi / k); // of exp(-k theta^2)
+    const int count = std::max(1, static_cast<int>(std::ceil(length / kScatterSpacingM)));
+    const double step = length / count;
+    const double z = std::clamp(pose.z, s.bottom, s.top);
+    const double reflect = f.reflect[static_cast<std::size_t>(s.material)];
+    for (int j = 0; j < count; ++j) {
+        const Vec2 q = s.a + u * ((j + 0.5) * step);
+        const Vec2 d = q - pose.p;
+        const double rho = d.norm();
+        if (rho < kMinRangeM)
+            continue;
+        // Outside the beam's cone by a dot product first: most of a scene's surface is.
+        const double along = d.dot(ahead), across = ahead.cross(d);
+        if (along < rho * cosMax)
+            continue;
+        const double theta = std::atan2(across, along);
+        const double subtended = step * std::abs(normal.dot(d)) / (rho * rho);
+        const double el = std::atan2(z - pose.z, rho) - pose.tilt;
+        const double g = floor * m_beam.azimuthGain(theta) * subtended / beamIntegral * m_beam.elevationGain(el);
+        const double range = std::hypot(rho, z - pose.z);
+        Echo e;
+        e.kind = s.kind;
+        e.source = s.source;
+        e.phaseRad = scatterPhase(index, j);
+        e.amplitude = surfaceAmplitude(range) * reflect * std::sqrt(g) * transmission(surfaces, pose.p, pose.z, q, z, index, f);
+        if (e.amplitude < kMinAmplitude)
+            continue;
+        e.rangeM = range;
+        e.x = q.x, e.y = q.y, e.z = z;
+        out.push_back(e);
+    }
 }
 
 void EchoModel::multipathEchoes(const std::vector<Surface> &surfaces, const Pose &pose, const MaterialFactors &f,

@@ -4,14 +4,17 @@
 //
 //  - Point targets (reflectors, movers): radar equation, amplitude K sqrt(rcs) sqrt(g) / R^2
 //    (R^-4 power), g the two-way beam gain in their direction.
-//  - Flat surfaces (walls, polygon edges, the SIMulation:SAMPle sample): the specular model.
-//    A surface answers from the point where the boresight meets it (or, when the boresight
-//    misses it, from its end nearest the boresight, through the beam's edge) with the material's
-//    response to the incidence angle a there: a specular lobe exp(-k a^2) with half power at
-//    a = visibility_deg/2 over a diffuse floor diffuse_db. That is the thesis' 6.2.2 measurement
-//    (sensor aimed at one spot from several angles) by construction, and for walls, whose
-//    visibility equals the beam width, the same level as pure specular reflection off the
-//    normal's foot seen through the beam. Walls seen at a grazing angle fade to the floor.
+//  - Flat surfaces (walls, polygon edges, the SIMulation:SAMPle sample): a specular part and a
+//    diffuse part. The specular part answers from the point where the boresight meets the
+//    surface (or, when the boresight misses it, from its end nearest the boresight, through the
+//    beam's edge) with the material's lobe exp(-k a^2) at the incidence angle a there, half
+//    power at a = visibility_deg/2: the thesis' 6.2.2 measurement (sensor aimed at one spot from
+//    several angles) by construction, and for walls, whose visibility equals the beam width, the
+//    same level as pure specular reflection off the normal's foot seen through the beam. The
+//    diffuse part (floor diffuse_db) comes from scatterers every 10 cm along the surface, each
+//    at its own range with its share of the beam and a fixed random phase (speckle): a wall seen
+//    at a high angle is a low plateau over the ranges the beam lights, not a peak, so it fades
+//    as the thesis observed. The sample keeps its floor in its single echo.
 //    Power falls as R^-2 (image theory: a large flat surface returns the source's mirror image
 //    at 2R), scaled by the material's calibrated reflection factor.
 //  - Transmission: every surface a path crosses (within its height) multiplies the echo by the
@@ -76,6 +79,8 @@ private:
                    const MaterialFactors &f, Echo echo, std::vector<Echo> &out) const;
     void surfaceEcho(const std::vector<Surface> &surfaces, int index, const Pose &pose, const MaterialFactors &f,
                      std::vector<Echo> &out) const;
+    void diffuseEchoes(const std::vector<Surface> &surfaces, int index, const Pose &pose, const MaterialFactors &f,
+                       std::vector<Echo> &out) const;
     void multipathEchoes(const std::vector<Surface> &surfaces, const Pose &pose, const MaterialFactors &f,
                          std::vector<Echo> &out) const;
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace radar::sim {
 
@@ -24,6 +25,11 @@ IfSynthesizer::IfSynthesizer(const RadarConfig &config, const DerivedParams &d)
         m_ramps.clear();
         return;
     }
+    // Up to the decimated rate: the band's tones and their first aliases; beyond, exact.
+    const int entries = static_cast<int>(std::ceil(m_sampleRateHz / kResponseStepHz)) + 2;
+    m_response.resize(static_cast<std::size_t>(std::min(entries, 1 << 20)));
+    for (std::size_t k = 0; k < m_response.size(); ++k)
+        m_response[k] = m_receiver.response(static_cast<double>(k) * kResponseStepHz);
     const int transition = std::max(1, d.transitionSamples);
     for (int n = 0; n < m_samples; ++n) {
         // Output sample n is the mean of raw samples n*D .. n*D+D-1, timed at the first.
@@ -44,6 +50,18 @@ IfSynthesizer::IfSynthesizer(const RadarConfig &config, const DerivedParams &d)
     }
 }
 
+std::complex<double> IfSynthesizer::response(double fHz) const
+{
+    // A real filter chain: the response at -f is the conjugate of the one at f.
+    const double x = std::abs(fHz) / kResponseStepHz;
+    const auto k = static_cast<std::size_t>(x);
+    if (k + 1 >= m_response.size())
+        return m_receiver.response(fHz);
+    const double t = x - static_cast<double>(k);
+    const std::complex<double> r = m_response[k] + t * (m_response[k + 1] - m_response[k]);
+    return fHz < 0 ? std::conj(r) : r;
+}
+
 IfSynthesizer::Tone IfSynthesizer::tone(const Echo &e, double startS, bool rising) const
 {
     const double fD = 2.0 * e.radialSpeedMps * m_carrierHz / kSpeedOfLight;
@@ -52,11 +70,40 @@ IfSynthesizer::Tone IfSynthesizer::tone(const Echo &e, double startS, bool risin
     const double phase = 2.0 * kPi * (rising ? m_startHz : m_startHz + m_bandwidthHz) * tau + e.phaseRad;
     Tone t;
     t.w = 2.0 * kPi * f;
-    t.start = m_receiver.response(f) * e.amplitude * std::polar(1.0, std::fmod(phase, 2.0 * kPi));
+    t.start = response(f) * e.amplitude * std::polar(1.0, std::fmod(phase, 2.0 * kPi));
     t.c = std::cos(t.w / m_sampleRateHz);
     t.s = std::sin(t.w / m_sampleRateHz);
     return t;
 }
+
+// Adds sum_j re_j to o[i] for i < count while every phasor (re_j, im_j) turns by (c_j, s_j) per
+// sample. Built for plain x86-64 and for AVX2 + FMA, picked at load time.
+namespace detail {
+// Four lanes of doubles (one AVX register, two SSE ones on the plain target).
+using Lanes = double __attribute__((vector_size(32)));
+
+__attribute__((target_clones("arch=x86-64-v3", "default"))) void rotateAndSum(const double *re, const double *im,
+                                                                                const double *c, const double *sn,
+                                                                                double *__restrict o, int count)
+{
+    // Written with explicit vectors: GCC does not vectorise the sixteen recurrences by itself.
+    constexpr int kVectors = 4;
+    Lanes x[kVectors], y[kVectors], cc[kVectors], ss[kVectors];
+    std::memcpy(x, re, sizeof x);
+    std::memcpy(y, im, sizeof y);
+    std::memcpy(cc, c, sizeof cc);
+    std::memcpy(ss, sn, sizeof ss);
+    for (int i = 0; i < count; ++i) {
+        const Lanes sum = (x[0] + x[1]) + (x[2] + x[3]);
+        o[i] += (sum[0] + sum[1]) + (sum[2] + sum[3]);
+        for (int q = 0; q < kVectors; ++q) {
+            const Lanes next = x[q] * cc[q] - y[q] * ss[q];
+            y[q] = x[q] * ss[q] + y[q] * cc[q];
+            x[q] = next;
+        }
+    }
+}
+} // namespace detail
 
 void IfSynthesizer::synthesize(const std::vector<Echo> &echoes, std::vector<double> &out) const
 {
@@ -69,27 +116,22 @@ void IfSynthesizer::synthesize(const std::vector<Echo> &echoes, std::vector<doub
         if (m_triangle)
             falling[j] = tone(echoes[j], 0.0, false);
     }
-    // Echoes in groups of four: four independent phasor recurrences per sample keep the FPU
-    // busy (one recurrence alone is a chain of dependent multiplies). Padding has amplitude 0.
-    constexpr std::size_t kGroup = 4;
+    // Echoes in groups of sixteen: independent phasor recurrences per sample keep the vector
+    // units busy (one recurrence alone is a chain of dependent multiplies; a rough wall brings
+    // dozens of diffuse scatterers). Padding has amplitude 0.
+    constexpr std::size_t kGroup = 16;
     for (const Ramp &r : m_ramps) {
         double *o = out.data() + r.first;
         for (std::size_t g = 0; g < echoes.size(); g += kGroup) {
-            double re[kGroup] = {}, im[kGroup] = {}, c[kGroup] = {1, 1, 1, 1}, sn[kGroup] = {};
+            double re[kGroup] = {}, im[kGroup] = {}, c[kGroup], sn[kGroup] = {};
+            std::fill(std::begin(c), std::end(c), 1.0);
             for (std::size_t j = 0; j < kGroup && g + j < echoes.size(); ++j) {
                 const Echo &e = echoes[g + j];
                 const Tone t = e.radialSpeedMps != 0.0 ? tone(e, r.startS, r.rising) : (r.rising ? rising : falling)[g + j];
                 const std::complex<double> z = t.start * std::polar(1.0, t.w * r.firstOffsetS);
                 re[j] = z.real(), im[j] = z.imag(), c[j] = t.c, sn[j] = t.s;
             }
-            for (int i = 0; i < r.count; ++i) {
-                o[i] += (re[0] + re[1]) + (re[2] + re[3]);
-                for (std::size_t j = 0; j < kGroup; ++j) {
-                    const double next = re[j] * c[j] - im[j] * sn[j];
-                    im[j] = re[j] * sn[j] + im[j] * c[j];
-                    re[j] = next;
-                }
-            }
+            detail::rotateAndSum(re, im, c, sn, o, r.count);
         }
     }
     for (std::size_t n = 0; n < out.size(); ++n)

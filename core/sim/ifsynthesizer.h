@@ -52,6 +52,12 @@ private:
         double c = 1, s = 0;        // rotation per output sample
     };
     Tone tone(const Echo &echo, double rampStartS, bool rising) const;
+    // The receiver's response, from a table at kResponseStepHz interpolated linearly (relative
+    // error below 1e-5; a scene's rough walls bring dozens of tones per acquisition).
+    std::complex<double> response(double fHz) const;
+
+    static constexpr double kResponseStepHz = 5.0;
+    std::vector<std::complex<double>> m_response; // at k * kResponseStepHz, k >= 0
 
     Receiver m_receiver;
     std::vector<Ramp> m_ramps;

@@ -2,6 +2,7 @@
 // IfProcessor) the way the workbench and the thesis' procedures use the sensor.
 
 #include "geometry.h"
+#include "ifprocessor.h"
 #include "physics.h"
 #include "simtestsupport.h"
 
@@ -247,10 +248,56 @@ TEST(Acceptance, BrickWallFadesAtFortyDegrees)
     EXPECT_LE(angled, straight - 10.0);
 }
 
+namespace {
+
+// Power-weighted mean and spread (standard deviation) of range over the bins between two ranges.
+std::pair<double, double> rangeSpread(Simulator &sim, const RadarConfig &config, const SensorState &state, double fromM,
+                                      double toM)
+{
+    const DerivedParams d = derive(config);
+    IfProcessor processor(config);
+    std::vector<std::int16_t> codes;
+    sim.acquire(config, d, 0.0, state, codes);
+    const Spectrum &s = processor.process(codes);
+    double w = 0, m1 = 0, m2 = 0;
+    for (int k = d.binOfRange(fromM); k <= d.binOfRange(toM); ++k) {
+        const double p = s.power.at(static_cast<std::size_t>(k)), r = k * s.binM;
+        w += p, m1 += p * r, m2 += p * r * r;
+    }
+    const double mean = m1 / w;
+    return {mean, std::sqrt(std::max(0.0, m2 / w - mean * mean))};
+}
+
+} // namespace
+
+TEST(Acceptance, RoughWallSeenObliquelyIsSpreadOverTheRangesTheBeamLights)
+{
+    // Straight on, a brick wall 6 m away is one sharp echo at 6 m. At 45 deg the specular part
+    // is gone and what remains comes from the strip the beam lights, 7.1-11.3 m away (+-13 deg
+    // around the boresight's 8.5 m): a plateau metres wide, not a point at 8.5 m.
+    const RadarConfig config = perRampConfig();
+    Scene s = test::emptyScene();
+    s.sensor.noiseFloorDb = -140;
+    s.walls.push_back({{6.0, -30.0}, {6.0, 30.0}, "brick", {0.0, 3.0}});
+    Simulator sim(s);
+    SensorState st = sim.initialState();
+    const auto [normalMean, normalSpread] = rangeSpread(sim, config, st, 3.0, 20.0);
+    EXPECT_NEAR(normalMean, 6.0, 0.2);
+    EXPECT_LT(normalSpread, 0.4);
+    st.headingDeg = 45.0;
+    const auto [obliqueMean, obliqueSpread] = rangeSpread(sim, config, st, 3.0, 20.0);
+    EXPECT_GT(obliqueSpread, 0.8);
+    EXPECT_GT(obliqueMean, 7.5);
+    EXPECT_LT(obliqueMean, 10.5);
+}
+
 TEST(Acceptance, VisibilityProcedureGivesBackTheMaterials)
 {
     // Thesis 6.2.2: the sensor 2 m from a wall, always aimed at the same spot, from -50 to 50
     // deg; the -3 dB width of the echo is the visibility, the level far out the diffuse floor.
+    // A rough wall scatters from the whole strip the beam lights, spread over range and with
+    // speckle: the echo's power is summed over range and averaged over spots along the wall,
+    // as the thesis averaged its measurements.
     RadarConfig config = perRampConfig();
     config.processing.padding = 8;
     for (const std::string material : {"brick", "glass", "aluminium"}) {
@@ -260,11 +307,16 @@ TEST(Acceptance, VisibilityProcedureGivesBackTheMaterials)
         std::vector<double> levels;
         for (int deg = -50; deg <= 50; ++deg) {
             const double a = deg * kPi / 180.0;
-            SensorState st = sim.initialState();
-            st.x = 2.0 - 2.0 * std::cos(a);
-            st.y = -2.0 * std::sin(a);
-            st.headingDeg = -deg;
-            levels.push_back(test::peakLevel(sim, config, st, 1.7, 2.3));
+            double power = 0;
+            constexpr int kSpots = 21;
+            for (int spot = 0; spot < kSpots; ++spot) {
+                SensorState st = sim.initialState();
+                st.x = 2.0 - 2.0 * std::cos(a);
+                st.y = 0.25 * (spot - kSpots / 2) - 2.0 * std::sin(a);
+                st.headingDeg = -deg;
+                power += std::pow(10.0, test::echoPower(sim, config, st, 1.0, 8.0) / 10.0) / kSpots;
+            }
+            levels.push_back(10.0 * std::log10(power));
         }
         const Material &m = s.materials.at(material);
         EXPECT_NEAR(halfPowerWidth(levels, -50.0, 1.0), m.visibilityDeg, 1.0) << material;

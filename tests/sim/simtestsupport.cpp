@@ -48,6 +48,19 @@ double peakLevel(Simulator &sim, const RadarConfig &config, const SensorState &s
     return best;
 }
 
+double echoPower(Simulator &sim, const RadarConfig &config, const SensorState &state, double fromM, double toM)
+{
+    const DerivedParams d = derive(config);
+    IfProcessor processor(config);
+    std::vector<std::int16_t> codes;
+    sim.acquire(config, d, 0.0, state, codes);
+    const Spectrum &s = processor.process(codes);
+    double sum = 0;
+    for (int k = d.binOfRange(fromM); k <= d.binOfRange(toM); ++k)
+        sum += s.power.at(static_cast<std::size_t>(k));
+    return 10.0 * std::log10(sum);
+}
+
 std::string sharedScene(const std::string &file)
 {
     return std::string(RADAR_SHARED_DIR) + "/scenes/" + file;

@@ -22,6 +22,9 @@ Reflector reflectorAt(double x, double y, double z = 1.3, double rcsDbsm = 10.0)
 double meanLevelAt(Simulator &sim, const RadarConfig &config, const SensorState &state, int bin, int count = 10);
 // Highest level (dB) between the bins nearest two ranges, one acquisition.
 double peakLevel(Simulator &sim, const RadarConfig &config, const SensorState &state, double fromM, double toM);
+// Echo power (dB): the power of every bin between the bins nearest two ranges, summed, one
+// acquisition. Unlike the peak, it counts an echo spread over range (a diffuse surface) whole.
+double echoPower(Simulator &sim, const RadarConfig &config, const SensorState &state, double fromM, double toM);
 
 std::string sharedScene(const std::string &file);   // path under ../shared/scenes
 std::string projectScene(const std::string &file);  // path under resources/scenes
