@@ -196,7 +196,8 @@ void EchoModel::surfaceEcho(const std::vector<Surface> &surfaces, int index, con
 void EchoModel::diffuseEchoes(const std::vector<Surface> &surfaces, int index, const Pose &pose, const MaterialFactors &f,
                               std::vector<Echo> &out) const
 {
-    // Scatterers every 10 cm along the surface, each with its own range, beam gain and fixed
+    // Scatterers every 25 cm along the surface (less than a range bin apart in range, so an
+    // oblique wall is a plateau, not a comb), each with its own range, beam gain and fixed
     // random phase; each carries the diffuse floor times its share of the beam (the angle it
     // subtends, weighted by the two-way gain, over the beam's integral), so a surface filling
     // the beam returns the floor in total, spread over the ranges the beam lights. Seen at a
@@ -222,10 +223,10 @@ void EchoModel::diffuseEchoes(const std::vector<Surface> &surfaces, int index, c
         if (rho < kMinRangeM)
             continue;
         // Outside the beam's cone by a dot product first: most of a scene's surface is.
-        const double along = d.dot(ahead), across = ahead.cross(d);
-        if (along < rho * cosMax)
+        const double forward = d.dot(ahead), across = ahead.cross(d);
+        if (forward < rho * cosMax)
             continue;
-        const double theta = std::atan2(across, along);
+        const double theta = std::atan2(across, forward);
         const double subtended = step * std::abs(normal.dot(d)) / (rho * rho);
         const double el = std::atan2(z - pose.z, rho) - pose.tilt;
         const double g = floor * m_beam.azimuthGain(theta) * subtended / beamIntegral * m_beam.elevationGain(el);

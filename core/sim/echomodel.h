@@ -11,7 +11,7 @@
 //    power at a = visibility_deg/2: the thesis' 6.2.2 measurement (sensor aimed at one spot from
 //    several angles) by construction, and for walls, whose visibility equals the beam width, the
 //    same level as pure specular reflection off the normal's foot seen through the beam. The
-//    diffuse part (floor diffuse_db) comes from scatterers every 10 cm along the surface, each
+//    diffuse part (floor diffuse_db) comes from scatterers every 25 cm along the surface, each
 //    at its own range with its share of the beam and a fixed random phase (speckle): a wall seen
 //    at a high angle is a low plateau over the ranges the beam lights, not a peak, so it fades
 //    as the thesis observed. The sample keeps its floor in its single echo.
