@@ -52,8 +52,10 @@ private:
         double c = 1, s = 0;        // rotation per output sample
     };
     Tone tone(const Echo &echo, double rampStartS, bool rising) const;
-    // The receiver's response, from a table at kResponseStepHz interpolated linearly (relative
-    // error below 1e-5; a scene's rough walls bring dozens of tones per acquisition).
+    // The receiver's response, from a table at kResponseStepHz interpolated linearly: a scene's
+    // rough walls bring dozens of tones per acquisition. Relative error (measured) below 3e-5
+    // from 1 to 64 kHz, below 3e-4 up to the table's end; larger only under 200 Hz, where the
+    // high-pass leaves almost nothing (0.16 m, far inside the 0.8 m band edge).
     std::complex<double> response(double fHz) const;
 
     static constexpr double kResponseStepHz = 5.0;
