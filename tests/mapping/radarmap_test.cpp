@@ -74,6 +74,44 @@ TEST(RadarMap, SceneDriveWritesTheRosPairAndPng)
     EXPECT_EQ(slurp(prefix + ".png").substr(1, 3), "PNG");
 }
 
+namespace {
+
+struct Quality {
+    double precision = -1, recall = -1;
+};
+
+Quality evaluateHallDrive(const std::string &algorithm)
+{
+    const std::string prefix = std::string(RADAR_BINARY_DIR) + "/radar-map-quality-" + algorithm;
+    const Result r = run("--scene " + std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json --out " + prefix
+                         + " --algorithm " + algorithm + " --evaluate");
+    Quality q;
+    std::smatch m;
+    const std::regex line(R"(precision=([0-9.]+) recall=([0-9.]+))");
+    if (r.status == 0 && std::regex_search(r.out, m, line))
+        q = {std::stod(m[1]), std::stod(m[2])};
+    return q;
+}
+
+} // namespace
+
+TEST(RadarMap, SimulatedHallDriveThesisAlgorithmRecallsMoreWithoutWorsePrecision)
+{
+    // The whole chain: the simulator at the module's frame rate, core's processing, both
+    // mapping algorithms, the evaluation against the scene's walls. The thesis algorithm keeps
+    // the walls the baseline loses (recall), at no worse precision. Precision above 0.35 also
+    // guards the simulator's rough walls: with a wall's diffuse part as one point echo, oblique
+    // walls were crisp targets drawn as arcs, and precision was 0.30 (docs/mapping.md).
+    const Quality thesis = evaluateHallDrive("radar");
+    const Quality baseline = evaluateHallDrive("logodds");
+    ASSERT_GE(thesis.precision, 0.0);
+    ASSERT_GE(baseline.precision, 0.0);
+    EXPECT_GT(thesis.recall, 0.9);
+    EXPECT_GT(thesis.recall, baseline.recall + 0.15);
+    EXPECT_GE(thesis.precision, baseline.precision);
+    EXPECT_GT(thesis.precision, 0.35);
+}
+
 TEST(RadarMap, ExitCodes)
 {
     EXPECT_EQ(run("--help").status, 0);
