@@ -24,3 +24,7 @@ target_link_libraries(radar_mapping
   PUBLIC radar_core nlohmann_json::nlohmann_json
   PRIVATE ZLIB::ZLIB)
 radar_set_warnings(radar_mapping)
+# The engine's row passes vectorise only when sqrt need not set errno (it never fails here).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(radarmapper.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-Wno-psabi")
+endif()

@@ -51,18 +51,16 @@ inline CellBox beamBox(const BeamShape &b, double res)
     return {int(std::floor(x0 / res)), int(std::floor(y0 / res)), int(std::floor(x1 / res)), int(std::floor(y1 / res))};
 }
 
-// Calls op(index, range, dirX, dirY) (floats) once for every cell whose centre lies in the beam, with
-// the cell's range and the unit vector from the sensor to its centre. The grid must contain
-// beamBox(b, grid.resolution()).
-// rowEnd() is called after each grid row (the engine flushes its batched updates there).
-template <typename Op, typename RowEnd>
-void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op, RowEnd &&rowEnd)
+// Calls row(first, count, dx, dy) for every grid row the beam's covering triangle crosses:
+// cells first .. first + count - 1 (consecutive indices) are the row's cells whose centres lie
+// in the triangle, dx and dy the offset of the first one's centre from the sensor. Cells of the
+// apex row behind the sensor and, for the exact arc, beyond rEnd are included: callers test
+// along > 0 and the distance themselves, as forEachBeamCell does.
+template <typename Row>
+void forEachBeamRow(const MapGrid &grid, const BeamShape &b, Row &&row)
 {
     const double res = grid.resolution();
     const auto c = b.corners();
-    const double ux = std::cos(b.headingRad), uy = std::sin(b.headingRad);
-    const float invK = static_cast<float>(1.0 / b.lineFactor());
-    const float rEnd2 = static_cast<float>(b.rEnd * b.rEnd);
     const CellBox box = beamBox(b, res);
     for (int cy = box.y0; cy <= box.y1; ++cy) {
         const double yc = (cy + 0.5) * res;
@@ -84,14 +82,29 @@ void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op, RowEnd &&
             continue;
         const int i0 = std::max(box.x0, int(std::ceil(xmin / res - 0.5)));
         const int i1 = std::min(box.x1, int(std::floor(xmax / res - 0.5)));
-        // Single precision inside the row: offsets from the sensor are small, and float sqrt
-        // and division cost half of double's on the hot path.
-        const float dy = static_cast<float>(yc - b.sy);
-        const float dy2 = dy * dy, dyAlong = dy * static_cast<float>(uy);
-        const float fux = static_cast<float>(ux), fres = static_cast<float>(res);
-        float dx = static_cast<float>((i0 + 0.5) * res - b.sx);
-        std::size_t index = grid.index(i0, cy);
-        for (int cx = i0; cx <= i1; ++cx, ++index, dx += fres) {
+        row(grid.index(i0, cy), i1 - i0 + 1, static_cast<float>((i0 + 0.5) * res - b.sx), static_cast<float>(yc - b.sy));
+    }
+}
+
+// Calls op(index, range, dirX, dirY) (floats) once for every cell whose centre lies in the beam, with
+// the cell's range and the unit vector from the sensor to its centre. The grid must contain
+// beamBox(b, grid.resolution()).
+// rowEnd() is called after each grid row (the engine flushes its batched updates there).
+template <typename Op, typename RowEnd>
+void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op, RowEnd &&rowEnd)
+{
+    const float invK = static_cast<float>(1.0 / b.lineFactor());
+    const float rEnd2 = static_cast<float>(b.rEnd * b.rEnd);
+    // Single precision inside a row: offsets from the sensor are small, and float sqrt and
+    // division cost half of double's on the hot path.
+    const float fux = static_cast<float>(std::cos(b.headingRad)), uy = static_cast<float>(std::sin(b.headingRad));
+    const float fres = static_cast<float>(grid.resolution());
+    forEachBeamRow(grid, b, [&](std::size_t index, int count, float dx0, float dy) {
+        const float dy2 = dy * dy, dyAlong = dy * uy;
+        for (int k = 0; k < count; ++k, ++index) {
+            // dx0 + k res, not an accumulated sum: the engine's vectorised row passes compute
+            // the same value for the same cell.
+            const float dx = dx0 + static_cast<float>(k) * fres; // k is an int
             const float along = dx * fux + dyAlong;
             if (along <= 0.0f)
                 continue;
@@ -109,7 +122,7 @@ void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op, RowEnd &&
             op(index, r, dx * inv, dy * inv);
         }
         rowEnd();
-    }
+    });
 }
 
 template <typename Op>

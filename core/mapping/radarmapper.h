@@ -5,6 +5,8 @@
 #include "mapper.h"
 
 #include <array>
+#include <cstdint>
+#include <vector>
 
 namespace radar::mapping {
 
@@ -26,20 +28,40 @@ private:
     };
     DirectionSplit splitDirections(const BeamShape &beam) const;
 
-    // The Bayes update of eq. 5.6 is batched per grid row: gathered first, then computed in
-    // one dependency-free loop the compiler vectorises, then scattered back.
-    struct Batch {
-        std::vector<std::uint32_t> index;
-        std::vector<float> p, pMO, pMF, w, range, pMin;
-        std::size_t size = 0;
+    // Everything one measurement's update needs per grid row.
+    struct RowContext {
+        float *occ, *nx, *ny, *amax, *pmin;
+        std::uint16_t *bits;
+        const float *pMO, *pMF, *amp, *rw; // the interpreted profile's table
+        int entries;
+        float r0, invStep;                 // table entry of range r: (r - r0) * invStep + 1/2
+        DirectionSplit split;
+        bool useNormals, exactArc, exponentTen;
+        float boundScale;                  // 1 with confidence limiting, 0 without
+        float normalFloor, invK, rEnd2, ux, uy, res, cosExponent;
+    };
+    // Per-cell scratch of one row, kept between measurements.
+    static constexpr std::size_t kLanes = 8;
+    struct Row {
+        std::vector<float> weight, ux, uy, cs, amp, pMO, pMF, rw;
+        std::vector<std::int32_t> entry, bin, in; // in: -1 where the cell is in the beam, else 0
+        void reserve(std::size_t n);
     };
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
     // Eight lanes where the CPU has AVX2, four (SSE2) elsewhere; chosen once at load time.
     __attribute__((target_clones("avx2", "default")))
 #endif
-    void flush(float *occupancy);
+    void updateRow(const RowContext &x, std::size_t first, std::size_t n, float dx0, float dy);
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+    __attribute__((target_clones("avx2", "default")))
+#endif
+    void normalsAndDirections(const RowContext &x, std::size_t n, float *amax, float *nx, float *ny);
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+    __attribute__((target_clones("avx2", "default")))
+#endif
+    void newDirections(std::size_t n, std::uint16_t *bits, float *pmin);
 
-    Batch m_batch;
+    Row m_row;
     std::vector<float> m_pMinTable; // p_min by the number of scanned bins
     int m_bins;
     double m_binRad;
