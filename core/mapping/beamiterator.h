@@ -99,12 +99,9 @@ void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op, RowEnd &&
     // division cost half of double's on the hot path.
     const float fux = static_cast<float>(std::cos(b.headingRad)), uy = static_cast<float>(std::sin(b.headingRad));
     const float fres = static_cast<float>(grid.resolution());
-    forEachBeamRow(grid, b, [&](std::size_t index, int count, float dx0, float dy) {
+    forEachBeamRow(grid, b, [&](std::size_t index, int count, float dx, float dy) {
         const float dy2 = dy * dy, dyAlong = dy * uy;
-        for (int k = 0; k < count; ++k, ++index) {
-            // dx0 + k res, not an accumulated sum: the engine's vectorised row passes compute
-            // the same value for the same cell.
-            const float dx = dx0 + static_cast<float>(k) * fres; // k is an int
+        for (int k = 0; k < count; ++k, ++index, dx += fres) {
             const float along = dx * fux + dyAlong;
             if (along <= 0.0f)
                 continue;

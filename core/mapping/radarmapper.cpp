@@ -124,7 +124,7 @@ void RadarMapper::updateRow(const RowContext &x, std::size_t first, std::size_t 
     const float r0 = x.r0, invStep = x.invStep, invK = x.invK, rEnd2 = x.rEnd2, ux = x.ux, uy = x.uy;
     const bool exact = x.exactArc;
     // Range, direction, table entry and whether the cell is in the beam at all. The cell
-    // centre is dx0 + k res, as forEachBeamCell has it.
+    // centre is dx0 + k res (forEachBeamCell accumulates it instead: the same within 1e-6 m).
     const float dy2 = dy * dy, dyAlong = dy * uy, res = x.res;
 #pragma GCC ivdep
     for (std::size_t k = 0; k < n; ++k) {
