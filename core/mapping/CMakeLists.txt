@@ -24,7 +24,9 @@ target_link_libraries(radar_mapping
   PUBLIC radar_core nlohmann_json::nlohmann_json
   PRIVATE ZLIB::ZLIB)
 radar_set_warnings(radar_mapping)
-# The engine's row passes vectorise only when sqrt need not set errno (it never fails here).
+# The thesis engine's row passes (radarmapper.cpp) vectorise only when sqrt need not set errno
+# and floating point may not trap: it never does here, and neither option changes a result.
+# -Wno-psabi: its eight-lane helpers are inline and internal, no vector crosses an ABI boundary.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(radarmapper.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-Wno-psabi")
 endif()

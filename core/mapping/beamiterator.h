@@ -89,7 +89,7 @@ void forEachBeamRow(const MapGrid &grid, const BeamShape &b, Row &&row)
 // Calls op(index, range, dirX, dirY) (floats) once for every cell whose centre lies in the beam, with
 // the cell's range and the unit vector from the sensor to its centre. The grid must contain
 // beamBox(b, grid.resolution()).
-// rowEnd() is called after each grid row (the engine flushes its batched updates there).
+// rowEnd() is called after each grid row (for callers that batch per row).
 template <typename Op, typename RowEnd>
 void forEachBeamCell(const MapGrid &grid, const BeamShape &b, Op &&op, RowEnd &&rowEnd)
 {
