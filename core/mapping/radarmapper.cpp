@@ -76,9 +76,6 @@ void RadarMapper::update(const ProfileInterpreter &profile, const BeamShape &bea
 
 void RadarMapper::Row::reserve(std::size_t n)
 {
-    // Rounded up to whole vectors: the vector passes may read a scratch array's last vector
-    // whole.
-    n = (n + kLanes - 1) / kLanes * kLanes;
     if (n <= weight.size())
         return;
     for (auto *v : {&weight, &ux, &uy, &cs, &amp, &pMO, &pMF, &rw})

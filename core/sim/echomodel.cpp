@@ -1,6 +1,7 @@
 #include "echomodel.h"
 
 #include "moverpath.h"
+#include "noisesource.h"
 #include "receiver.h"
 
 #include <algorithm>
@@ -23,16 +24,11 @@ constexpr double kScatterSpacingM = 0.25;  // diffuse scatterers along a rough s
 constexpr double kScatterGainFloor = 0.05;  // beam gain below which a scatterer is left out (-13 dB; 96 % of the beam is inside)
 
 // The fixed random phase of scatterer j of surface i: a rough surface's speckle, the same on
-// every acquisition (splitmix64 finaliser of the pair).
+// every acquisition.
 double scatterPhase(int surface, int j)
 {
-    std::uint64_t h = (static_cast<std::uint64_t>(surface) << 32) ^ static_cast<std::uint32_t>(j);
-    h ^= h >> 33;
-    h *= 0xff51afd7ed558ccdULL;
-    h ^= h >> 33;
-    h *= 0xc4ceb9fe1a85ec53ULL;
-    h ^= h >> 33;
-    return 2.0 * kPi * static_cast<double>(h >> 11) * 0x1.0p-53;
+    std::uint64_t state = (static_cast<std::uint64_t>(surface) << 32) ^ static_cast<std::uint32_t>(j);
+    return 2.0 * kPi * static_cast<double>(splitmix64(state) >> 11) * 0x1.0p-53;
 }
 
 double lobeK(double widthDeg)

@@ -4,15 +4,16 @@
 #include <cstdlib>
 
 namespace radar::sim {
-namespace {
 
-std::uint64_t splitmix(std::uint64_t &x)
+std::uint64_t splitmix64(std::uint64_t &x)
 {
     std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
     z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
     return z ^ (z >> 31);
 }
+
+namespace {
 
 std::uint64_t rotl(std::uint64_t x, int k)
 {
@@ -55,7 +56,7 @@ const Ziggurat &ziggurat()
 NoiseSource::NoiseSource(std::uint64_t seed)
 {
     for (auto &s : m_s)
-        s = splitmix(seed);
+        s = splitmix64(seed);
 }
 
 std::uint64_t NoiseSource::next()

@@ -8,6 +8,10 @@
 
 namespace radar::sim {
 
+// One step of splitmix64: advances `state` and returns a well-mixed 64-bit value (also the
+// simulator's fixed per-scatterer phases).
+std::uint64_t splitmix64(std::uint64_t &state);
+
 class NoiseSource {
 public:
     explicit NoiseSource(std::uint64_t seed = 0);

@@ -297,22 +297,23 @@ TEST(Acceptance, VisibilityProcedureGivesBackTheMaterials)
     // deg; the -3 dB width of the echo is the visibility, the level far out the diffuse floor.
     // A rough wall scatters from the whole strip the beam lights, spread over range and with
     // speckle: the echo's power is summed over range and averaged over spots along the wall,
-    // as the thesis averaged its measurements.
+    // as the thesis averaged its measurements. The spots lie 2 m apart, wider than the strip
+    // the beam lights, so each sees other scatterers (independent speckle).
     RadarConfig config = perRampConfig();
     config.processing.padding = 8;
     for (const std::string material : {"brick", "glass", "aluminium"}) {
         Scene s = test::emptyScene();
-        s.walls.push_back({{2.0, -10.0}, {2.0, 10.0}, material, {0.0, 3.0}});
+        s.walls.push_back({{2.0, -60.0}, {2.0, 60.0}, material, {0.0, 3.0}});
         Simulator sim(s);
         std::vector<double> levels;
         for (int deg = -50; deg <= 50; ++deg) {
             const double a = deg * kPi / 180.0;
             double power = 0;
-            constexpr int kSpots = 21;
+            constexpr int kSpots = 41;
             for (int spot = 0; spot < kSpots; ++spot) {
                 SensorState st = sim.initialState();
                 st.x = 2.0 - 2.0 * std::cos(a);
-                st.y = 0.25 * (spot - kSpots / 2) - 2.0 * std::sin(a);
+                st.y = 2.0 * (spot - kSpots / 2) - 2.0 * std::sin(a);
                 st.headingDeg = -deg;
                 power += std::pow(10.0, test::echoPower(sim, config, st, 1.0, 8.0) / 10.0) / kSpots;
             }
