@@ -22,44 +22,6 @@ using namespace radar::test;
 
 namespace {
 
-std::string q(client::SyncClient &c, const std::string &line)
-{
-    std::string answer, error;
-    EXPECT_TRUE(c.query(line, answer, error)) << line << ": " << error;
-    return answer;
-}
-
-void cmd(client::SyncClient &c, const std::string &line)
-{
-    std::string error;
-    EXPECT_TRUE(c.command(line, error)) << line << ": " << error;
-}
-
-// The error code a command gets (0 when it succeeds).
-int cmdCode(client::SyncClient &c, const std::string &line)
-{
-    std::string error;
-    if (c.command(line, error))
-        return 0;
-    return errorCode(error);
-}
-
-int queryCode(client::SyncClient &c, const std::string &line)
-{
-    std::string answer, error;
-    if (c.query(line, answer, error))
-        return 0;
-    return errorCode(error);
-}
-
-Frame frame(client::SyncClient &c, const std::string &line)
-{
-    Frame f;
-    std::string error;
-    EXPECT_TRUE(c.queryFrame(line, f, error)) << line << ": " << error;
-    return f;
-}
-
 // "CONFigure:DDS:BWIDth" -> "CONF:DDS:BWID"
 std::string shortHeader(const std::string &pattern)
 {
@@ -436,48 +398,6 @@ TEST(Server, BadTokenFileFailsToStart)
     EXPECT_NE(error.find("token"), std::string::npos) << error;
 }
 
-TEST(Server, PoseIsStampedOnFrames)
-{
-    TestServer s;
-    auto c = s.connect();
-    Frame f0 = frame(c, "MEAS:IF?");
-    EXPECT_FALSE(f0.pose.known());
-    EXPECT_EQ(q(c, "POSE?"), "NAN,NAN,NAN,NAN");
-    cmd(c, "POSE 1.5,-2,0.3,90");
-    EXPECT_EQ(q(c, "POSE?"), "1.5,-2,0.3,90");
-    Frame f = frame(c, "MEAS:IF?");
-    EXPECT_FLOAT_EQ(f.pose.x, 1.5f);
-    EXPECT_FLOAT_EQ(f.pose.y, -2.0f);
-    EXPECT_FLOAT_EQ(f.pose.z, 0.3f);
-    EXPECT_FLOAT_EQ(f.pose.headingDeg, 90.0f);
-    EXPECT_EQ(cmdCode(c, "POSE 1,2,3"), -109);
-    EXPECT_EQ(cmdCode(c, "POSE 1,2,3,x"), -104);
-}
-
-TEST(Server, OpcWaitsForMotionAndFramesCarryTheAngles)
-{
-    TestServer s;
-    auto c = s.connect();
-    frame(c, "MEAS:IF?"); // the first acquisition plans the FFT: out of the timed part below
-    cmd(c, "PTU:PAN 30"); // half a second at 60 deg/s
-    Frame moving = frame(c, "MEAS:IF?");
-    EXPECT_LT(moving.panDeg, 30.0f) << "the pan-tilt unit moves at a finite speed";
-    EXPECT_EQ(q(c, "*OPC?"), "1");
-    Frame there = frame(c, "MEAS:IF?");
-    EXPECT_FLOAT_EQ(there.panDeg, 30.0f);
-    EXPECT_EQ(q(c, "PTU:PAN?"), "30");
-    cmd(c, "PTU:TILT -10;:SWE:ANGL 20;:STAG:POS 0.05;*WAI");
-    Frame f = frame(c, "MEAS:IF?");
-    EXPECT_FLOAT_EQ(f.tiltDeg, -10.0f);
-    EXPECT_FLOAT_EQ(f.sweeperDeg, 20.0f);
-    EXPECT_EQ(cmdCode(c, "PTU:PAN 400"), -222);
-    EXPECT_EQ(cmdCode(c, "SWE:SCAN 30"), -109);
-    cmd(c, "SWE:SCAN 30,2");
-    EXPECT_EQ(q(c, "SWE:SCAN?"), "1");
-    cmd(c, "SWE:SCAN OFF");
-    EXPECT_EQ(q(c, "SWE:SCAN?"), "0");
-}
-
 TEST(Server, SimulationCommandsNeedTheSimBackend)
 {
     TestServer s;
@@ -565,40 +485,3 @@ TEST(Server, ClientsBeyondTheLimitGetAnExecutionError)
     EXPECT_NE(q(a, "*IDN?").find("Lambda-"), std::string::npos);
 }
 
-TEST(Server, LinearStageMovesTheSensorTowardsTheTargets)
-{
-    TestServer s;
-    auto c = s.connect();
-    double binM = derive(RadarConfig{}).binM;
-    auto before = nlohmann::json::parse(q(c, "MEAS:TARG?"));
-    cmd(c, "STAG:POS 0.5");
-    EXPECT_EQ(q(c, "*OPC?"), "1");
-    auto after = nlohmann::json::parse(q(c, "MEAS:TARG?"));
-    ASSERT_GE(before["targets"].size(), 1u);
-    ASSERT_GE(after["targets"].size(), 1u);
-    // The fake's strongest reflector is at 5 m from the stage's zero: 0.5 m of travel brings it
-    // to 4.5 m, which sub-bin refinement resolves well inside half a bin.
-    EXPECT_NEAR(before["targets"][0]["range_m"].get<double>(), 5.0, binM / 2);
-    EXPECT_NEAR(after["targets"][0]["range_m"].get<double>(), 4.5, binM / 2);
-}
-
-TEST(Server, SweeperScanShowsOnFrames)
-{
-    TestServer s;
-    auto c = s.connect();
-    cmd(c, "SWE:SCAN 40,0.5");
-    float lo = 1e9f, hi = -1e9f;
-    for (int i = 0; i < 40; ++i) {
-        Frame f = frame(c, "MEAS:IF?");
-        lo = std::min(lo, f.sweeperDeg);
-        hi = std::max(hi, f.sweeperDeg);
-        EXPECT_LE(std::fabs(f.sweeperDeg), 40.0f + 1e-3f);
-        std::this_thread::sleep_for(std::chrono::milliseconds(15));
-    }
-    EXPECT_GT(hi - lo, 40.0f) << "a 0.5 s period sine of 40 deg sampled over 0.6 s";
-    cmd(c, "SWE:SCAN OFF");
-    Frame a = frame(c, "MEAS:IF?");
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    Frame b = frame(c, "MEAS:IF?");
-    EXPECT_FLOAT_EQ(a.sweeperDeg, b.sweeperDeg) << "stopped where the scan left it";
-}

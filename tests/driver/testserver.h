@@ -67,4 +67,43 @@ private:
 // The code of a `<code>,"<message>"` line; 1 when the line is not one.
 int errorCode(const std::string &line);
 
+// Query, command and frame with the failure reported by gtest; the error code a command or
+// query gets (0 when it succeeds).
+inline std::string q(client::SyncClient &c, const std::string &line)
+{
+    std::string answer, error;
+    EXPECT_TRUE(c.query(line, answer, error)) << line << ": " << error;
+    return answer;
+}
+
+inline void cmd(client::SyncClient &c, const std::string &line)
+{
+    std::string error;
+    EXPECT_TRUE(c.command(line, error)) << line << ": " << error;
+}
+
+inline int cmdCode(client::SyncClient &c, const std::string &line)
+{
+    std::string error;
+    if (c.command(line, error))
+        return 0;
+    return errorCode(error);
+}
+
+inline int queryCode(client::SyncClient &c, const std::string &line)
+{
+    std::string answer, error;
+    if (c.query(line, answer, error))
+        return 0;
+    return errorCode(error);
+}
+
+inline Frame frame(client::SyncClient &c, const std::string &line)
+{
+    Frame f;
+    std::string error;
+    EXPECT_TRUE(c.queryFrame(line, f, error)) << line << ": " << error;
+    return f;
+}
+
 } // namespace radar::test
