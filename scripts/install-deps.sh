@@ -10,6 +10,7 @@ packages=(
   libqcustomplot-dev libfftw3-dev libeigen3-dev nlohmann-json3-dev libsqlite3-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
   clang libclang-rt-14-dev
+  locales
 )
 
 missing=()
@@ -17,13 +18,28 @@ for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
+# The tests check that numbers are read and written the same under a Czech locale (decimal
+# comma), so that locale must exist; Debian ships it as source data for localedef.
+ensure_czech_locale() {
+  if locale -a 2>/dev/null | grep -qix 'cs_CZ.utf8'; then
+    return 0
+  fi
+  echo "install-deps: generating the cs_CZ.UTF-8 locale (used by the locale tests)"
+  "${sudo_cmd[@]}" localedef -i cs_CZ -f UTF-8 cs_CZ.UTF-8
+}
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ] && command -v sudo >/dev/null 2>&1; then
+  sudo_cmd=(sudo)
+fi
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} Debian packages already installed"
+  ensure_czech_locale
   exit 0
 fi
 
 echo "install-deps: installing ${#missing[@]} missing Debian packages: ${missing[*]}"
-sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then
   if command -v sudo >/dev/null 2>&1; then
     sudo_cmd=(sudo)
@@ -35,3 +51,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -q
 "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+ensure_czech_locale
