@@ -8,7 +8,6 @@ function(radar_add_test_suite name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     RADAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    RADAR_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     RADAR_BINARY_DIR="${PROJECT_BINARY_DIR}")
   radar_set_warnings(${name})
   # Test binaries stay out of build/bin, which holds the programs users run.
@@ -28,3 +27,8 @@ foreach(area core sim recording mapping driver widgets app)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The project needs nothing outside its own tree: no build file, source, test or doc may name a
+# path beside the clone (scripts/check-paths.sh), and the check itself catches each kind.
+add_test(NAME repository.paths_stay_inside COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-paths.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME repository.path_check_catches_outside_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repository/checkpaths_test.sh)

@@ -1,5 +1,5 @@
 // radar-map: builds an occupancy map from a recording or a simulated scene drive and writes
-// the ROS map_server pair plus a colour PNG (shared/spec/cli.md).
+// the ROS map_server pair plus a colour PNG (docs/cli.md).
 
 #include "mapinputs.h"
 #include "mapoptions.h"

@@ -1,5 +1,5 @@
 #pragma once
-// radar-map's command line (shared/spec/cli.md, radar-map).
+// radar-map's command line (docs/cli.md, radar-map).
 
 #include "mapper.h"
 #include "mappingparams.h"

@@ -1,4 +1,4 @@
-// radar-workbench: the Qt GUI for live lab tuning (shared/spec/cli.md).
+// radar-workbench: the Qt GUI for live lab tuning (docs/cli.md).
 #include "benchmark.h"
 #include "mainwindow.h"
 #include "options.h"

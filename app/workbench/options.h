@@ -1,5 +1,5 @@
 #pragma once
-// radar-workbench's command line (shared/spec/cli.md), parsed without exiting so that bad
+// radar-workbench's command line (docs/cli.md), parsed without exiting so that bad
 // usage gets exit code 2 and one clear sentence.
 
 #include <QString>

@@ -20,7 +20,7 @@ struct Surface {
 
 using GroundTruth = std::vector<Surface>;
 
-// The walls and polygon edges of a scene document (shared/spec/scene.md) with the material
+// The walls and polygon edges of a scene document (docs/scene-format.md) with the material
 // values of scene.md's built-in table or the scene's own "materials". On failure returns
 // false and `error` names the JSON path; `out` is untouched.
 bool groundTruthFromScene(const nlohmann::json &scene, GroundTruth &out, std::string &error);

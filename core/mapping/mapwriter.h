@@ -1,5 +1,5 @@
 #pragma once
-// Map output: the ROS map_server pair (YAML + trinary PGM, shared/spec/cli.md) and a colour
+// Map output: the ROS map_server pair (YAML + trinary PGM, docs/cli.md) and a colour
 // PNG for people.
 
 #include "mapsnapshot.h"

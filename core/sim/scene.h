@@ -2,7 +2,7 @@
 // CONTRACT HEADER (written by the lead so driver/ can build against it; the simulator's author
 // may add fields and functions but not change what is here).
 //
-// A simulation scene (shared/spec/scene.md) as parsed, validated data.
+// A simulation scene (docs/scene-format.md) as parsed, validated data.
 
 #include <nlohmann/json_fwd.hpp>
 

@@ -1,4 +1,4 @@
-// The program's exit codes and messages (shared/spec/cli.md), run as a user would.
+// The program's exit codes and messages (docs/cli.md), run as a user would.
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>

@@ -108,7 +108,7 @@ std::vector<SensorPose> sceneDrive(const nlohmann::json &scene, double hz)
 
 std::vector<std::string> shippedScenes()
 {
-    std::vector<std::string> out = {std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json"};
+    std::vector<std::string> out;
     const std::filesystem::path dir = std::filesystem::path(RADAR_SOURCE_DIR) / "resources" / "scenes";
     if (std::filesystem::is_directory(dir))
         for (const auto &e : std::filesystem::directory_iterator(dir))

@@ -53,7 +53,7 @@ std::string slurp(const std::string &path)
 TEST(RadarMap, SceneDriveWritesTheRosPairAndPng)
 {
     const std::string prefix = std::string(RADAR_BINARY_DIR) + "/radar-map-test";
-    const Result r = run("--scene " + std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json --out " + prefix
+    const Result r = run("--scene " + std::string(RADAR_SOURCE_DIR) + "/resources/scenes/entrance-hall.json --out " + prefix
                          + " --resolution 0.1 --rate 5 --algorithm logodds");
     ASSERT_EQ(r.status, 0) << r.out;
     std::smatch m;
@@ -83,7 +83,7 @@ struct Quality {
 Quality evaluateHallDrive(const std::string &algorithm)
 {
     const std::string prefix = std::string(RADAR_BINARY_DIR) + "/radar-map-quality-" + algorithm;
-    const Result r = run("--scene " + std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json --out " + prefix
+    const Result r = run("--scene " + std::string(RADAR_SOURCE_DIR) + "/resources/scenes/entrance-hall.json --out " + prefix
                          + " --algorithm " + algorithm + " --evaluate");
     Quality q;
     std::smatch m;
@@ -124,8 +124,8 @@ TEST(RadarMap, ExitCodes)
     EXPECT_EQ(run("--frobnicate").status, 2);
     EXPECT_EQ(run("--scene /nonexistent/scene.json --out /tmp/x").status, 1);
     EXPECT_EQ(run("--recording /nonexistent/rec.sqlite --out /tmp/x").status, 1);
-    EXPECT_EQ(run("--scene " + std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json --out /nonexistent/dir/x").status, 1);
-    EXPECT_EQ(run("--scene " + std::string(RADAR_SHARED_DIR) + "/scenes/lab-reflector.json --out /tmp/x").status, 1);
+    EXPECT_EQ(run("--scene " + std::string(RADAR_SOURCE_DIR) + "/resources/scenes/entrance-hall.json --out /nonexistent/dir/x").status, 1);
+    EXPECT_EQ(run("--scene " + std::string(RADAR_SOURCE_DIR) + "/resources/scenes/lab-reflector.json --out /tmp/x").status, 1);
 }
 
 namespace {
@@ -185,7 +185,7 @@ void recordDrive(const std::string &scenePath, const std::string &path, double h
 
 TEST(RadarMap, RecordingOfADriveGivesTheSceneDrivesMap)
 {
-    const std::string scene = std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json";
+    const std::string scene = std::string(RADAR_SOURCE_DIR) + "/resources/scenes/entrance-hall.json";
     const std::string dir = std::string(RADAR_BINARY_DIR);
     const std::string path = dir + "/radar-map-test-drive.sqlite";
     recordDrive(scene, path, 5.0, 7);
@@ -209,7 +209,7 @@ TEST(RadarMap, RecordingOfADriveGivesTheSceneDrivesMap)
 
 TEST(RadarMap, SpectrumRecordingMapsWithTheRecordedBinSize)
 {
-    const std::string scene = std::string(RADAR_SHARED_DIR) + "/scenes/entrance-hall.json";
+    const std::string scene = std::string(RADAR_SOURCE_DIR) + "/resources/scenes/entrance-hall.json";
     const std::string dir = std::string(RADAR_BINARY_DIR);
     const std::string path = dir + "/radar-map-test-spectra.sqlite";
     recordDrive(scene, path, 5.0, 0, radar::FrameKind::Spectrum);

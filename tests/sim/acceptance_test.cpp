@@ -197,7 +197,7 @@ TEST(Acceptance, MaterialsProcedureGivesBackTheTable)
 {
     Scene bench;
     std::string error;
-    ASSERT_TRUE(loadSceneFile(test::sharedScene("materials-bench.json"), bench, error)) << error;
+    ASSERT_TRUE(loadSceneFile(test::projectScene("materials-bench.json"), bench, error)) << error;
     bench.materials["painted-steel"] = Material{-9.0, -0.5, 20.0, -12.0};
     for (const auto &[name, m] : bench.materials) {
         const Procedure p = materialsProcedure(bench, name);
@@ -212,7 +212,7 @@ TEST(Acceptance, MaterialsProcedureHoldsForOtherConfigurations)
     // window with padding, a narrower sweep.
     Scene bench;
     std::string error;
-    ASSERT_TRUE(loadSceneFile(test::sharedScene("materials-bench.json"), bench, error)) << error;
+    ASSERT_TRUE(loadSceneFile(test::projectScene("materials-bench.json"), bench, error)) << error;
     RadarConfig fiveRamps, hann, narrow;
     fiveRamps.adc.samples = 480;
     hann.processing.window = WindowKind::Hann;

@@ -30,7 +30,7 @@ TEST(GroundTruth, LabReflectorSceneSeesReflectorAndWall)
 {
     Scene s;
     std::string error;
-    ASSERT_TRUE(loadSceneFile(test::sharedScene("lab-reflector.json"), s, error)) << error;
+    ASSERT_TRUE(loadSceneFile(test::projectScene("lab-reflector.json"), s, error)) << error;
     const Simulator sim(s);
     const RadarConfig config;
     const auto echoes = sim.visibleEchoes(config, derive(config), 0.0, sim.initialState());

@@ -35,21 +35,6 @@ std::string refuse(const json &j)
 
 } // namespace
 
-TEST(SceneParse, SharedScenesLoad)
-{
-    int count = 0;
-    for (const auto &entry : std::filesystem::directory_iterator(std::string(RADAR_SHARED_DIR) + "/scenes")) {
-        if (entry.path().extension() != ".json")
-            continue;
-        Scene s;
-        std::string error;
-        EXPECT_TRUE(loadSceneFile(entry.path().string(), s, error)) << entry.path() << ": " << error;
-        EXPECT_FALSE(s.name.empty());
-        ++count;
-    }
-    EXPECT_GE(count, 3);
-}
-
 TEST(SceneParse, ProjectScenesLoad)
 {
     int count = 0;
@@ -59,16 +44,18 @@ TEST(SceneParse, ProjectScenesLoad)
         Scene s;
         std::string error;
         EXPECT_TRUE(loadSceneFile(entry.path().string(), s, error)) << entry.path() << ": " << error;
+        EXPECT_FALSE(s.name.empty()) << entry.path();
         ++count;
     }
-    EXPECT_GE(count, 2);
+    // The scenes the tests, the docs and the programs' defaults use all ship with the project.
+    EXPECT_GE(count, 8);
 }
 
 TEST(SceneParse, EntranceHallFields)
 {
     Scene s;
     std::string error;
-    ASSERT_TRUE(loadSceneFile(test::sharedScene("entrance-hall.json"), s, error)) << error;
+    ASSERT_TRUE(loadSceneFile(test::projectScene("entrance-hall.json"), s, error)) << error;
     EXPECT_EQ(s.name, "entrance-hall");
     EXPECT_EQ(s.seed, 3u);
     EXPECT_EQ(s.walls.size(), 9u);

@@ -162,7 +162,7 @@ TEST(Signal, SameSeedSameSamplesOtherSeedOtherNoise)
 {
     Scene s;
     std::string error;
-    ASSERT_TRUE(loadSceneFile(test::sharedScene("entrance-hall.json"), s, error)) << error;
+    ASSERT_TRUE(loadSceneFile(test::projectScene("entrance-hall.json"), s, error)) << error;
     const RadarConfig config;
     const DerivedParams d = derive(config);
     Simulator a(s), b(s);

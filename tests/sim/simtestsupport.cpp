@@ -61,11 +61,6 @@ double echoPower(Simulator &sim, const RadarConfig &config, const SensorState &s
     return 10.0 * std::log10(sum);
 }
 
-std::string sharedScene(const std::string &file)
-{
-    return std::string(RADAR_SHARED_DIR) + "/scenes/" + file;
-}
-
 std::string projectScene(const std::string &file)
 {
     return std::string(RADAR_SOURCE_DIR) + "/resources/scenes/" + file;

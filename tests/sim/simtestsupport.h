@@ -26,7 +26,6 @@ double peakLevel(Simulator &sim, const RadarConfig &config, const SensorState &s
 // acquisition. Unlike the peak, it counts an echo spread over range (a diffuse surface) whole.
 double echoPower(Simulator &sim, const RadarConfig &config, const SensorState &state, double fromM, double toM);
 
-std::string sharedScene(const std::string &file);   // path under ../shared/scenes
 std::string projectScene(const std::string &file);  // path under resources/scenes
 
 } // namespace radar::sim::test

@@ -17,7 +17,7 @@ Simulator entranceHall()
 {
     Scene s;
     std::string error;
-    EXPECT_TRUE(loadSceneFile(test::sharedScene("entrance-hall.json"), s, error)) << error;
+    EXPECT_TRUE(loadSceneFile(test::projectScene("entrance-hall.json"), s, error)) << error;
     return Simulator(s);
 }
 
