@@ -8,7 +8,9 @@ add_library(radar_core STATIC
   fftplan.cpp
   framecodec.cpp
   ifprocessor.cpp
+  jsonparse.cpp
   kernels.cpp
+  numbertext.cpp
   radarconfig.cpp
   scpitoken.cpp
   sharpening.cpp

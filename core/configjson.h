@@ -9,6 +9,8 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace radar {
@@ -21,5 +23,12 @@ nlohmann::json toJson(const DerivedParams &derived);
 // validates the result. Unknown keys and wrong types are errors naming the key. On any error the
 // returned errors are non-empty and `out` is left unchanged.
 std::vector<FieldError> fromJson(const nlohmann::json &json, const RadarConfig &base, RadarConfig &out);
+
+// The same from text, read by core's parseJson (jsonparse.h): text that is not JSON, a number
+// beyond a double (1e400) or nesting deeper than 64 is one error with code -224 (illegal
+// parameter value) and rule "json" whose message names the JSON path; `root` names the text as
+// a whole in that message ("CONF:ALL", "configuration 3 of the recording").
+std::vector<FieldError> fromJsonText(std::string_view text, const RadarConfig &base, RadarConfig &out,
+                                     const std::string &root = "configuration");
 
 } // namespace radar

@@ -1,7 +1,9 @@
 #include "jsonreader.h"
 
+#include "jsonparse.h"
+#include "numbertext.h"
+
 #include <cmath>
-#include <cstdio>
 
 namespace radar::sim::json {
 namespace {
@@ -12,9 +14,7 @@ constexpr double kMaxCoordinateM = 10000.0;
 
 std::string formatNumber(double v)
 {
-    char text[64];
-    std::snprintf(text, sizeof text, "%g", v);
-    return text;
+    return numberText(v); // %g in the C locale: messages read the same under any locale
 }
 
 std::string rangeText(const Range &r)
@@ -49,10 +49,7 @@ std::string element(const std::string &path, std::size_t index)
 
 std::string describe(const nlohmann::json &value)
 {
-    std::string text = value.dump();
-    if (text.size() > 40)
-        text = text.substr(0, 37) + "...";
-    return text;
+    return describeJson(value, 40); // never dump(): the value may be huge or deep
 }
 
 void fail(const std::string &path, const std::string &what)
@@ -78,7 +75,7 @@ void checkKeys(const nlohmann::json &object, const std::string &path, std::initi
         std::string list;
         for (const char *key : allowed)
             list += (list.empty() ? "" : ", ") + std::string(key);
-        fail(member(path, it.key()), "unknown field; allowed here: " + list);
+        fail(member(path, shortText(it.key())), "unknown field; allowed here: " + list);
     }
 }
 

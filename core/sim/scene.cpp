@@ -1,5 +1,6 @@
 #include "scene.h"
 
+#include "jsonparse.h"
 #include "jsonreader.h"
 
 #include <nlohmann/json.hpp>
@@ -77,7 +78,7 @@ void parseMaterials(const json &v, Scene &s)
     if (v.size() > kMaxMaterials)
         fail("materials", "defines " + std::to_string(v.size()) + " materials; allowed: at most " + std::to_string(kMaxMaterials));
     for (auto it = v.begin(); it != v.end(); ++it) {
-        const std::string path = "materials." + it.key();
+        const std::string path = "materials." + shortText(it.key());
         if (it.key().empty() || it.key().size() > 64)
             fail(path, "a material name must have 1 to 64 characters");
         const auto builtin = builtinMaterials().find(it.key());
@@ -92,7 +93,7 @@ std::string materialName(const json &object, const std::string &path, const Scen
         fail(member(path, "material"), "missing; known: " + knownMaterials(s.materials));
     const std::string name = string(*v, member(path, "material"));
     if (!s.materials.count(name))
-        fail(member(path, "material"), "unknown material \"" + name + "\"; known: " + knownMaterials(s.materials));
+        fail(member(path, "material"), "unknown material \"" + shortText(name) + "\"; known: " + knownMaterials(s.materials));
     return name;
 }
 
@@ -325,14 +326,11 @@ bool parseScene(const nlohmann::json &json, Scene &out, std::string &error)
 
 bool parseSceneText(const std::string &text, Scene &out, std::string &error)
 {
+    // Core's parser: syntax errors, 1e400 and deep nesting are refused with their JSON path
+    // instead of an exception or a stack overflow.
     nlohmann::json json;
-    try {
-        json = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error &e) {
-        // nlohmann's message carries line and column; keep it, prefixed by what failed.
-        error = std::string("scene: not valid JSON: ") + e.what();
+    if (!parseJson(text, json, error, {.root = "scene"}))
         return false;
-    }
     return parseScene(json, out, error);
 }
 
