@@ -1,10 +1,10 @@
 #include "derivedparams.h"
 
+#include "numbertext.h"
 #include "physics.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace radar {
 namespace {
@@ -20,13 +20,12 @@ int deriveStep(const DdsConfig &dds)
 
 std::string rampWarning(const DerivedParams &d)
 {
-    char text[200];
-    std::snprintf(text, sizeof text,
-                  "the capture holds %.2f ramps, not a whole number: the FFT's periodicity "
-                  "assumption is broken (use %d samples for %ld ramps)",
-                  d.rampsPerCapture, static_cast<int>(std::lround(std::max(1.0, std::round(d.rampsPerCapture)) * d.samplesPerRamp)),
-                  std::max(1L, std::lround(d.rampsPerCapture)));
-    return text;
+    // C-locale numbers: this text is part of the CONFigure:DERived? JSON answer.
+    return formatText("the capture holds %.2f ramps, not a whole number: the FFT's periodicity "
+                      "assumption is broken (use %d samples for %ld ramps)",
+                      d.rampsPerCapture,
+                      static_cast<int>(std::lround(std::max(1.0, std::round(d.rampsPerCapture)) * d.samplesPerRamp)),
+                      std::max(1L, std::lround(d.rampsPerCapture)));
 }
 
 } // namespace

@@ -1,10 +1,10 @@
 #include "validation.h"
 
 #include "derivedparams.h"
+#include "numbertext.h"
 #include "physics.h"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <type_traits>
 
@@ -12,19 +12,10 @@ namespace radar {
 namespace {
 
 std::string argText(const char *v) { return v; }
-std::string argText(double v)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, "%.6g", v);
-    return text;
-}
+// Numbers in the C locale (numbertext.h): the server may run under QApplication's locale.
+std::string argText(double v) { return numberText(v, 6); }
 // A value with a fixed number of decimals, for messages that need it (GHz, ramps).
-std::string fixed(double v, int decimals)
-{
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, v);
-    return text;
-}
+std::string fixed(double v, int decimals) { return fixedText(v, decimals); }
 
 template <typename T>
     requires std::is_integral_v<T>
@@ -38,12 +29,10 @@ std::string argText(T v)
 // %.6g, the way `fmt` must print them too; other precisions are passed as strings.
 void add(std::vector<FieldError> &errors, const char *field, int code, const char *rule, const char *fmt, auto... args)
 {
-    char text[320];
-    std::snprintf(text, sizeof text, fmt, args...);
     FieldError e;
     e.field = field;
     e.scpiCode = code;
-    e.message = text;
+    e.message = formatText(fmt, args...);
     e.rule = rule;
     e.args = {argText(args)...};
     errors.push_back(std::move(e));
