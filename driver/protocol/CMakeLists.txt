@@ -2,6 +2,7 @@
 # radar's embedded Linux.
 add_library(radar_protocol STATIC
   commandtable.cpp
+  constanttime.cpp
   errorqueue.cpp
   messageframer.cpp
   parameters.cpp

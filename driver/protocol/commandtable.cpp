@@ -70,16 +70,16 @@ CommandTable::Match CommandTable::resolve(const ProgramUnit &unit, std::vector<s
         }
     }
     if (!entry) {
-        m.error = {code::UndefinedHeader, "unknown header " + unit.header +
+        m.error = {code::UndefinedHeader, "unknown header " + excerpt(unit.header) +
                                               "; see SYSTem:HELP:HEADers? for the known ones"};
         return m;
     }
     if (unit.query && !entry->query) {
-        m.error = {code::UndefinedHeader, unit.header + " is a command only; send it without '?'"};
+        m.error = {code::UndefinedHeader, excerpt(unit.header) + " is a command only; send it without '?'"};
         return m;
     }
     if (!unit.query && !entry->command) {
-        m.error = {code::UndefinedHeader, unit.header + " is a query only; send it with '?'"};
+        m.error = {code::UndefinedHeader, excerpt(unit.header) + " is a query only; send it with '?'"};
         return m;
     }
     m.id = entry->id;

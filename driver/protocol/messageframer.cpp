@@ -2,7 +2,7 @@
 
 #include "scpitoken.h"
 
-#include <cctype>
+#include <algorithm>
 
 namespace radar::protocol {
 
@@ -11,30 +11,56 @@ MessageFramer::MessageFramer(std::size_t maxMessage, std::size_t maxSceneMessage
 {
 }
 
-std::size_t MessageFramer::limit() const
+namespace {
+
+// ASCII only: the server may run under any locale (the workbench embeds it).
+bool isAsciiAlnum(char c)
 {
-    return startsWithSceneHeader() ? m_maxScene : m_maxMessage;
+    return (c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
 }
 
-bool MessageFramer::startsWithSceneHeader() const
+} // namespace
+
+void MessageFramer::decideHeader(bool scene)
 {
-    // The first header of the message, e.g. ":SIM:SCEN" in ":SIM:SCEN #...".
-    std::size_t i = 0;
-    while (i < m_message.size() && (m_message[i] == ' ' || m_message[i] == '\t'))
-        ++i;
-    if (i < m_message.size() && m_message[i] == ':')
-        ++i;
-    std::size_t colon = m_message.find(':', i);
-    if (colon == std::string::npos)
-        return false;
-    std::size_t end = colon + 1;
-    while (end < m_message.size() && std::isalnum(static_cast<unsigned char>(m_message[end])))
-        ++end;
-    if (end == m_message.size())
-        return false; // header still incomplete
-    std::string_view first(m_message.data() + i, colon - i);
-    std::string_view second(m_message.data() + colon + 1, end - colon - 1);
-    return matchesMnemonic(first, "SIMulation") && matchesMnemonic(second, "SCENe");
+    m_header = Header::Decided;
+    m_scene = scene;
+    m_first.clear();
+    m_second.clear();
+}
+
+// Sees each byte of the message once until the first header (e.g. ":SIM:SCEN" in
+// ":SIM:SCEN #...") is complete, then decides the message's limit for good. Deciding it anew
+// for every byte made blanks or block data before the decision cost O(n^2).
+void MessageFramer::scanHeader(char c)
+{
+    switch (m_header) {
+    case Header::Leading:
+        if (c == ' ' || c == '\t')
+            return;
+        m_header = Header::First;
+        if (c == ':')
+            return; // the root colon
+        [[fallthrough]];
+    case Header::First:
+        if (c == ':')
+            m_header = Header::Second;
+        else if (m_first.size() >= kMaxMnemonic)
+            decideHeader(false); // longer than any mnemonic
+        else
+            m_first.push_back(c);
+        return;
+    case Header::Second:
+        if (!isAsciiAlnum(c))
+            decideHeader(matchesMnemonic(m_first, "SIMulation") && matchesMnemonic(m_second, "SCENe"));
+        else if (m_second.size() >= kMaxMnemonic)
+            decideHeader(false);
+        else
+            m_second.push_back(c);
+        return;
+    case Header::Decided:
+        return;
+    }
 }
 
 void MessageFramer::beginDiscard()
@@ -92,10 +118,40 @@ void MessageFramer::step(char c)
     }
 }
 
+void MessageFramer::reset()
+{
+    m_message.clear();
+    m_state = State::Normal;
+    m_size = 0;
+    m_discarding = false;
+    m_followBlocks = true;
+    m_header = Header::Leading;
+    m_first.clear();
+    m_second.clear();
+    m_scene = false;
+}
+
+// Block data needs no byte-by-byte look: its length was checked against the limit when the
+// block began, so it is copied in one piece.
+void MessageFramer::appendBlockData(std::string_view data, std::size_t &used)
+{
+    std::size_t n = std::min(m_blockLeft, data.size() - used);
+    m_message.append(data.data() + used, n);
+    used += n;
+    m_size += n;
+    m_blockLeft -= n;
+    if (m_blockLeft == 0)
+        m_state = State::Normal;
+}
+
 bool MessageFramer::next(std::string_view data, std::size_t &used, FramedMessage &out)
 {
     used = 0;
     while (used < data.size()) {
+        if (m_state == State::BlockData && !m_discarding && m_header == Header::Decided) {
+            appendBlockData(data, used);
+            continue;
+        }
         char c = data[used++];
         bool inBlock = m_state == State::BlockData && (!m_discarding || m_followBlocks);
         if (c == '\n' && !inBlock) {
@@ -106,11 +162,7 @@ bool MessageFramer::next(std::string_view data, std::size_t &used, FramedMessage
                     m_message.pop_back();
                 out.text.swap(m_message);
             }
-            m_message.clear();
-            m_state = State::Normal;
-            m_size = 0;
-            m_discarding = false;
-            m_followBlocks = true;
+            reset();
             return true;
         }
         ++m_size;
@@ -118,6 +170,7 @@ bool MessageFramer::next(std::string_view data, std::size_t &used, FramedMessage
             step(c);
         if (m_discarding)
             continue;
+        scanHeader(c);
         m_message.push_back(c);
         if (m_message.size() > m_maxMessage && m_message.size() > limit())
             beginDiscard();

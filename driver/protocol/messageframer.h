@@ -32,10 +32,16 @@ public:
 
 private:
     enum class State { Normal, Quote, BlockDigits, BlockLength, BlockData };
+    // Where the scan of the message's first header stands: it decides the limit once.
+    enum class Header { Leading, First, Second, Decided };
+    static constexpr std::size_t kMaxMnemonic = 32;
     void step(char c);
-    std::size_t limit() const;
-    bool startsWithSceneHeader() const;
+    void scanHeader(char c);
+    void decideHeader(bool scene);
+    std::size_t limit() const { return m_scene ? m_maxScene : m_maxMessage; }
     void beginDiscard();
+    void reset();
+    void appendBlockData(std::string_view data, std::size_t &used);
 
     std::size_t m_maxMessage;
     std::size_t m_maxScene;
@@ -48,6 +54,10 @@ private:
     std::size_t m_size = 0;   // bytes of the current message seen, kept or not
     bool m_discarding = false;
     bool m_followBlocks = true; // while discarding: still skip block data (false: to the next LF)
+    Header m_header = Header::Leading;
+    std::string m_first;  // the first header's mnemonics while they arrive (at most kMaxMnemonic)
+    std::string m_second;
+    bool m_scene = false; // the message starts with SIMulation:SCENe (decided once)
 };
 
 } // namespace radar::protocol

@@ -6,6 +6,7 @@
 #include "scpierror.h"
 #include "scpiparser.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -26,6 +27,8 @@ std::optional<double> parseDecimal(std::string_view text);
 ScpiError readNumber(const Parameter &p, std::string_view name, const NumericLimits &limits, double &out);
 // As readNumber, and the value must be an integer.
 ScpiError readInteger(const Parameter &p, std::string_view name, const NumericLimits &limits, long long &out);
+// A whole number 0 to 2^64-1 (seeds, sequence numbers); plain digits are read exactly.
+ScpiError readUnsigned64(const Parameter &p, std::string_view name, std::uint64_t &out);
 // A number without range check (limits applied by the caller's validation).
 ScpiError readAnyNumber(const Parameter &p, std::string_view name, double &out);
 ScpiError readBoolean(const Parameter &p, std::string_view name, bool &out);
@@ -35,7 +38,8 @@ ScpiError readChoice(const Parameter &p, std::string_view name, const std::vecto
 ScpiError expectCount(const ProgramUnit &unit, std::size_t n);
 ScpiError expectCount(const ProgramUnit &unit, std::size_t min, std::size_t max);
 
-// Formats a number the way answers print them: integers without a fraction, others %.10g.
+// Formats a number the way answers print them: integers without a fraction, others as %.10g
+// in the C locale (whatever the process's locale is).
 std::string formatNumber(double v);
 
 } // namespace radar::protocol

@@ -34,6 +34,18 @@ std::string ScpiError::message() const
     return m;
 }
 
+std::string excerpt(std::string_view text, std::size_t max)
+{
+    if (text.size() <= max)
+        return std::string(text);
+    std::size_t keep = max > 3 ? max - 3 : 0;
+    std::string out;
+    out.reserve(keep + 3);
+    out.append(text.substr(0, keep));
+    out.append("...");
+    return out;
+}
+
 std::string formatErrorLine(int code, std::string_view message)
 {
     std::string out = std::to_string(code) + ",\"";

@@ -37,6 +37,10 @@ struct ScpiError {
     std::string message() const;
 };
 
+// At most `max` bytes of user input for a message ("..." marks a cut), so that an error about a
+// 64 KiB header does not carry the header: messages stay short and the error queue small.
+std::string excerpt(std::string_view text, std::size_t max = 64);
+
 // `<code>,"<message>"` with embedded quotes doubled, as SYSTem:ERRor? answers.
 std::string formatErrorLine(int code, std::string_view message);
 

@@ -1,15 +1,14 @@
 #include "scpiparser.h"
 
-#include <cctype>
-#include <cstdio>
 
 namespace radar::protocol {
 
 namespace {
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-bool isMnemonicStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
-bool isMnemonicChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; }
+// ASCII only, not std::isalpha: the C library's locale would let other bytes into mnemonics.
+bool isMnemonicStart(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
+bool isMnemonicChar(char c) { return isMnemonicStart(c) || (c >= '0' && c <= '9') || c == '_'; }
 bool isPrintable(char c)
 {
     auto u = static_cast<unsigned char>(c);
@@ -74,12 +73,12 @@ private:
 
     bool badCharacter(char c, const char *where)
     {
-        char buf[160];
         if (isPrintable(c))
-            std::snprintf(buf, sizeof buf, "unexpected '%c' %s", c, where);
-        else
-            std::snprintf(buf, sizeof buf, "byte 0x%02X %s; only printable ASCII is allowed", static_cast<unsigned char>(c), where);
-        return fail(isPrintable(c) ? code::SyntaxError : code::InvalidCharacter, buf);
+            return fail(code::SyntaxError, std::string("unexpected '") + c + "' " + where);
+        static constexpr char kHex[] = "0123456789ABCDEF";
+        auto u = static_cast<unsigned char>(c);
+        return fail(code::InvalidCharacter, std::string("byte 0x") + kHex[u >> 4] + kHex[u & 15] + " " + where +
+                                                "; only printable ASCII is allowed");
     }
 
     bool parseMnemonic()
@@ -152,7 +151,7 @@ private:
     bool parseParameter()
     {
         if (m_i >= m_s.size() || m_s[m_i] == ',')
-            return fail(code::SyntaxError, "empty parameter in " + m_unit.header);
+            return fail(code::SyntaxError, "empty parameter in " + excerpt(m_unit.header));
         char c = m_s[m_i];
         if (c == '"' || c == '\'')
             return parseString(c);

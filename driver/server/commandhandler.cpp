@@ -1,6 +1,7 @@
 #include "commandhandler.h"
 
 #include "configjson.h"
+#include "constanttime.h"
 #include "parameters.h"
 #include "scpitoken.h"
 #include "physics.h"
@@ -50,10 +51,11 @@ ScpiError readIntField(const Parameter &p, std::string_view name, const protocol
         return e;
     }
     if (v != std::floor(v))
-        return {DataOutOfRange, std::string(name) + " must be an integer, got " + p.text};
-    if (std::fabs(v) > 1.0e12)
-        return {DataOutOfRange, std::string(name) + " " + p.text + " is outside " + protocol::formatNumber(limits.min) + " to " +
-                                    protocol::formatNumber(limits.max)};
+        return {DataOutOfRange, std::string(name) + " must be an integer, got " + protocol::excerpt(p.text)};
+    // The fields are ints: a value beyond int would wrap into range (4294967584 became 288).
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+        return {DataOutOfRange, std::string(name) + " " + protocol::excerpt(p.text) + " is outside " + protocol::formatNumber(limits.min) +
+                                    " to " + protocol::formatNumber(limits.max)};
     out = static_cast<long long>(v);
     return {};
 }
@@ -111,13 +113,13 @@ void CommandHandler::execute(Connection &conn, const ProgramUnit &unit)
     }
     const Entry &entry = m_entries[static_cast<std::size_t>(match.id)];
     if (!m_shared.token.empty() && !conn.authenticated && !entry.beforeAuth) {
-        conn.errors.push(CommandProtected, std::string(protocol::standardMessage(CommandProtected)) + "; " + unit.header +
+        conn.errors.push(CommandProtected, std::string(protocol::standardMessage(CommandProtected)) + "; " + protocol::excerpt(unit.header) +
                                                " needs authentication first: SYSTem:AUTHenticate \"<token>\"");
         return;
     }
     if (!unit.query && entry.guard != Guard::None && m_shared.lockHolder != 0 && m_shared.lockHolder != conn.id) {
         conn.errors.push(CommandProtected, std::string(protocol::standardMessage(CommandProtected)) + "; another connection holds the lock (SYSTem:LOCK:REQuest?); " +
-                                               unit.header + " is refused until it releases it");
+                                               protocol::excerpt(unit.header) + " is refused until it releases it");
         return;
     }
     const Handler &handler = unit.query ? entry.query : entry.command;
@@ -200,13 +202,11 @@ void CommandHandler::addSystem()
                 return e;
             if (u.params[0].type == Parameter::Type::Block)
                 return ScpiError{DataTypeError, "the token is a quoted string: SYSTem:AUTHenticate \"<token>\""};
-            if (m_shared.token.empty() || u.params[0].text == m_shared.token) {
+            if (m_shared.token.empty() || protocol::equalsConstantTime(m_shared.token, u.params[0].text)) {
                 c.authenticated = true;
                 return ScpiError{};
             }
-            if (m_shared.log)
-                m_shared.log("client " + std::to_string(c.id) + " (" + c.peer + ") sent a wrong token");
-            return ScpiError{CommandProtected, "wrong token; use the first line of the server's token file"};
+            return wrongToken(c);
         }, Guard::None, true);
     add("SYSTem:LOCK:REQuest", [this](Connection &c, const ProgramUnit &u) {
             if (auto e = protocol::expectCount(u, 0); e.failed())
@@ -237,6 +237,18 @@ void CommandHandler::addSystem()
             c.sendLine(m_shared.lockHolder == 0 ? "NONE" : m_shared.lockHolder == c.id ? "SELF" : "OTHER");
             return ScpiError{};
         }, nullptr);
+}
+
+// A wrong token is logged once per connection (a client trying tokens must not flood the log);
+// the third closes the connection (protocol.md, Access).
+ScpiError CommandHandler::wrongToken(Connection &c)
+{
+    ++c.wrongTokens;
+    if (c.wrongTokens == 1 && m_shared.log)
+        m_shared.log("client " + std::to_string(c.id) + " (" + c.peer + ") sent a wrong token");
+    if (c.wrongTokens >= kMaxWrongTokens)
+        c.closing = true; // the server closes it once its output is out
+    return ScpiError{CommandProtected, "wrong token; use the first line of the server's token file"};
 }
 
 // ---- CONFigure ------------------------------------------------------------------------------

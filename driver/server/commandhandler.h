@@ -31,9 +31,10 @@ public:
     std::vector<std::string> headers() const;
 
     static constexpr double kFetchTimeoutS = 2.0;
+    static constexpr int kMaxWrongTokens = 3;
 
 private:
-    enum class Guard { None, Config, Motion, Simulation };
+    enum class Guard { None, Config, Acquisition, Motion, Simulation };
     using Handler = std::function<protocol::ScpiError(Connection &, const protocol::ProgramUnit &)>;
     struct Entry {
         std::string pattern;
@@ -57,6 +58,7 @@ private:
     protocol::ScpiError changeConfig(const std::function<protocol::ScpiError(RadarConfig &)> &change);
     protocol::ScpiError startFetch(Connection &conn, const protocol::ProgramUnit &unit, FrameData data);
     protocol::ScpiError startMeasure(Connection &conn, const protocol::ProgramUnit &unit, FrameData data);
+    protocol::ScpiError wrongToken(Connection &conn);
     protocol::ScpiError needMotion() const;
     protocol::ScpiError needSimulation() const;
     protocol::ScpiError moveAxis(const protocol::ProgramUnit &unit, int axis, const char *name);

@@ -16,20 +16,10 @@ using namespace protocol::code;
 
 namespace {
 
+// seq is a uint64 (protocol.md, Frame block): its whole range, read exactly.
 ScpiError readSeqParam(const Parameter &p, std::uint64_t &out)
 {
-    if (p.type == Parameter::Type::Token && !p.text.empty() && p.text.size() <= 19 &&
-        p.text.find_first_not_of("0123456789") == std::string::npos) {
-        out = std::stoull(p.text);
-        return {};
-    }
-    double v = 0;
-    if (ScpiError e = protocol::readAnyNumber(p, "after_seq", v); e.failed())
-        return e;
-    if (v < 0 || v != std::floor(v) || v > 9.2e18)
-        return {DataOutOfRange, "after_seq " + p.text + " must be a whole number from 0 to 9.2e18"};
-    out = static_cast<std::uint64_t>(v);
-    return {};
+    return protocol::readUnsigned64(p, "after_seq", out);
 }
 
 ScpiError readNumbers(const ProgramUnit &unit, const std::vector<const char *> &names, std::vector<double> &out)
@@ -165,7 +155,7 @@ void CommandHandler::addMeasurement()
                 return e;
             m_engine.setContinuous(on);
             return ScpiError{};
-        });
+        }, Guard::Acquisition); // acquisition control is the lock holder's (protocol.md, Access)
     add("POSE", [this](Connection &c, const ProgramUnit &u) {
             if (auto e = protocol::expectCount(u, 0); e.failed())
                 return e;
@@ -345,8 +335,8 @@ void CommandHandler::addSimulation()
             if (auto e = protocol::expectCount(u, 1); e.failed())
                 return e;
             std::uint64_t seed = 0;
-            if (auto e = readSeqParam(u.params[0], seed); e.failed())
-                return ScpiError{e.code, "SIM:SEED needs a whole number >= 0"};
+            if (auto e = protocol::readUnsigned64(u.params[0], "SIM:SEED", seed); e.failed())
+                return e;
             m_engine.backend().simulation()->setSeed(seed);
             return ScpiError{};
         }, Guard::Simulation);

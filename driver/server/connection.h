@@ -33,6 +33,8 @@ struct Connection {
     std::uint64_t id = 0;
     std::string peer;
     bool authenticated = false;
+    double connectedS = 0;        // engine time of accept: the authentication deadline counts from it
+    int wrongTokens = 0;          // three close the connection (protocol.md, Access)
     bool closing = false;         // close once the output is flushed (or at once when dropped)
     bool eof = false;             // the peer finished sending: answer what it sent, then close
 

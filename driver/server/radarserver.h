@@ -21,6 +21,7 @@ struct ServerOptions {
     std::size_t ringFrames = 2048;  // recent frames kept for FETCh
     std::size_t maxClients = 64;
     std::size_t clientQueueBytes = 16u << 20; // a client whose unsent output exceeds this is dropped
+    double authTimeoutS = 10.0;    // with a token: a connection not authenticated by then is closed
     bool quiet = false;            // no log lines on stderr
 };
 

@@ -1,5 +1,6 @@
 #include "servercore.h"
 
+#include "parameters.h"
 #include "radar/version.h"
 
 #include <arpa/inet.h>
@@ -196,6 +197,8 @@ int ServerCore::pollTimeoutMs() const
     for (const auto &[id, conn] : m_connections) {
         if (conn->wait.kind != Wait::Kind::None)
             next = std::min(next, conn->wait.deadlineS);
+        if (authPending(*conn))
+            next = std::min(next, conn->connectedS + m_options.authTimeoutS);
     }
     double ms = (next - now) * 1000.0;
     return ms <= 0 ? 0 : static_cast<int>(ms) + 1;
@@ -247,6 +250,7 @@ void ServerCore::loop()
                 flush(conn);
         }
         resumeWaits();
+        closeUnauthenticated();
         // Connections marked closing (dropped, or done after EOF) leave once their output went out.
         std::vector<std::uint64_t> done;
         for (auto &[id, conn] : m_connections) {
@@ -280,6 +284,7 @@ void ServerCore::acceptClients()
         conn->fd = fd;
         conn->id = m_nextId++;
         conn->peer = peerName(addr);
+        conn->connectedS = m_engine->nowS();
         log("client " + std::to_string(conn->id) + " connected from " + conn->peer);
         m_connections.emplace(conn->id, std::move(conn));
     }
@@ -401,6 +406,26 @@ void ServerCore::resumeWaits()
         if (m_connections.count(id) && !conn.output.empty())
             flush(conn);
     }
+}
+
+bool ServerCore::authPending(const Connection &conn) const
+{
+    return !m_shared.token.empty() && !conn.authenticated;
+}
+
+// With a token set, a connection that has not authenticated in time is closed (protocol.md,
+// Access): otherwise idle unauthenticated connections could take every client slot.
+void ServerCore::closeUnauthenticated()
+{
+    double now = m_engine->nowS();
+    std::vector<std::uint64_t> late;
+    for (auto &[id, conn] : m_connections) {
+        if (authPending(*conn) && now - conn->connectedS >= m_options.authTimeoutS)
+            late.push_back(id);
+    }
+    std::string why = "closed: not authenticated within " + protocol::formatNumber(m_options.authTimeoutS) + " s";
+    for (auto id : late)
+        closeConnection(id, why.c_str());
 }
 
 void ServerCore::closeConnection(std::uint64_t id, const char *why)

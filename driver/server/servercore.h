@@ -40,6 +40,8 @@ private:
     void flush(Connection &conn);
     void closeConnection(std::uint64_t id, const char *why);
     void resumeWaits();
+    bool authPending(const Connection &conn) const;
+    void closeUnauthenticated();
     int pollTimeoutMs() const;
     void wake();
     void log(const std::string &line) const;

@@ -298,3 +298,43 @@ TEST(ScpiError, StandardMessagesForEveryCodeUsed)
     EXPECT_EQ(ScpiError({-222, "x"}).message(), "Data out of range; x");
     EXPECT_EQ(formatErrorLine(-101, "a\x01z"), "-101,\"a?z\"");
 }
+
+TEST(ErrorQueue, MessagesAreCutSoTheQueueIsBoundedInBytes)
+{
+    ErrorQueue q;
+    for (int i = 0; i < 40; ++i)
+        q.push(-113, "Undefined header; unknown header " + std::string(64 * 1024, 'H'));
+    EXPECT_EQ(q.count(), ErrorQueue::kCapacity);
+    EXPECT_LE(q.messageBytes(), ErrorQueue::kCapacity * ErrorQueue::kMaxMessageBytes);
+    std::string line = q.popLine();
+    EXPECT_EQ(line.rfind("-113,\"Undefined header; unknown header HHH", 0), 0u) << line;
+    EXPECT_EQ(line.size(), ErrorQueue::kMaxMessageBytes + 7) << "code, comma, quotes around 255 bytes";
+    EXPECT_EQ(line.substr(line.size() - 4), "...\"");
+    q.push(-222, "short");
+    while (q.count() > 1)
+        q.popLine();
+    EXPECT_EQ(q.popLine(), "-222,\"short\"") << "short messages are kept whole";
+}
+
+TEST(ErrorQueue, MessagesQuoteABoundedPrefixOfTheInput)
+{
+    std::string huge(60000, '9');
+    NumericLimits lim{1, 10, 1};
+    double v = 0;
+    ScpiError e = readNumber({Parameter::Type::Token, huge}, "N", lim, v);
+    EXPECT_NE(e.code, 0);
+    EXPECT_LT(e.detail.size(), 200u) << e.detail.substr(0, 300);
+    int index = 0;
+    e = readChoice({Parameter::Type::Token, std::string(60000, 'Z')}, "P", {"SAW"}, index);
+    EXPECT_LT(e.detail.size(), 200u);
+    std::string header = "A";
+    while (header.size() < 60000)
+        header += ":A";
+    std::vector<std::string> path;
+    CommandTable t;
+    auto m = t.resolve(parseUnit(header), path);
+    EXPECT_EQ(m.error.code, -113);
+    EXPECT_LT(m.error.detail.size(), 200u);
+    EXPECT_EQ(excerpt("abcdef", 5), "ab...");
+    EXPECT_EQ(excerpt("abcde", 5), "abcde");
+}
