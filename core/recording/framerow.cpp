@@ -21,10 +21,11 @@ bool frameFromRow(const SqliteStatement &row, Frame &frame, std::string &error)
     frame.pose.y = static_cast<float>(row.columnDouble(6));
     frame.pose.z = static_cast<float>(row.columnDouble(7));
     frame.pose.headingDeg = static_cast<float>(row.columnDouble(8));
-    // Angles are 0 "when none" in the protocol; a NULL written by another tool reads as 0 too.
-    frame.sweeperDeg = row.columnIsNull(9) ? 0.0f : static_cast<float>(row.columnDouble(9));
-    frame.panDeg = row.columnIsNull(10) ? 0.0f : static_cast<float>(row.columnDouble(10));
-    frame.tiltDeg = row.columnIsNull(11) ? 0.0f : static_cast<float>(row.columnDouble(11));
+    // A device without an angle sends 0 (protocol.md); NULL is an angle that was unknown (NaN
+    // on the frame) and reads back as NaN, whoever wrote it, so it is never mistaken for 0 deg.
+    frame.sweeperDeg = static_cast<float>(row.columnDouble(9));
+    frame.panDeg = static_cast<float>(row.columnDouble(10));
+    frame.tiltDeg = static_cast<float>(row.columnDouble(11));
     std::string payloadError;
     if (!decodePayload(row.columnBlob(13), frame, payloadError)) {
         error = where + " is damaged: " + payloadError;

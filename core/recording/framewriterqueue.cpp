@@ -1,24 +1,42 @@
 #include "framewriterqueue.h"
 
+#include <algorithm>
+#include <utility>
+
 namespace radar::recording {
 
-FrameWriterQueue::FrameWriterQueue(Recorder &recorder, std::size_t capacity)
-    : m_recorder(recorder), m_capacity(capacity ? capacity : 1), m_thread([this] { run(); })
+FrameWriterQueue::FrameWriterQueue(Recorder &recorder, std::size_t capacityBytes)
+    : m_recorder(recorder), m_capacity(capacityBytes ? capacityBytes : 1), m_thread([this] { run(); })
 {
 }
 
 FrameWriterQueue::~FrameWriterQueue() { finish(); }
 
+std::size_t FrameWriterQueue::frameBytes(const Frame &frame)
+{
+    // capacity(), not size(): what the allocation really holds.
+    return sizeof(Frame) + frame.ifCodes.capacity() * sizeof(std::int16_t) +
+           frame.spectrumDb.capacity() * sizeof(float);
+}
+
 bool FrameWriterQueue::push(Frame frame)
 {
+    const std::size_t bytes = frameBytes(frame);
     {
         std::lock_guard lock(m_mutex);
         if (m_failed || m_stop)
             return false;
-        if (m_frames.size() >= m_capacity) {
+        if (!m_frames.empty() && m_bytes + bytes > m_capacity) {
             ++m_dropped;
+            if (!m_trailingFirst)
+                m_trailingFirst = frame.seq;
+            m_trailingLast = frame.seq;
             return true;
         }
+        m_trailingFirst.reset();
+        m_trailingLast.reset();
+        m_bytes += bytes;
+        m_peakBytes = std::max(m_peakBytes, m_bytes);
         m_frames.push_back(std::move(frame));
     }
     m_ready.notify_one();
@@ -34,6 +52,7 @@ void FrameWriterQueue::run()
             break;
         Frame frame = std::move(m_frames.front());
         m_frames.pop_front();
+        m_bytes -= frameBytes(frame);
         m_busy = true;
         lock.unlock();
         const bool ok = m_recorder.writeFrame(frame);
@@ -43,11 +62,32 @@ void FrameWriterQueue::run()
             m_failed = true;
             m_error = m_recorder.error();
             m_frames.clear();
+            m_bytes = 0;
         } else if (!ok) {
             ++m_rejected;
             if (m_error.empty())
                 m_error = m_recorder.lastError();
         }
+    }
+}
+
+// Frames dropped after the last one queued have no later frame whose seq would reveal them;
+// without this they would vanish from the recording's loss accounting.
+void FrameWriterQueue::recordTrailingDrops()
+{
+    std::optional<std::uint64_t> first, last;
+    {
+        std::lock_guard lock(m_mutex);
+        if (m_failed || !m_trailingFirst)
+            return;
+        first = std::exchange(m_trailingFirst, std::nullopt);
+        last = std::exchange(m_trailingLast, std::nullopt);
+    }
+    if (*last >= *first && !m_recorder.addGap(*first, *last)) {
+        std::lock_guard lock(m_mutex);
+        if (m_error.empty())
+            m_error = "cannot record the " + std::to_string(*last - *first + 1) +
+                      " frames dropped at the end: " + m_recorder.lastError();
     }
 }
 
@@ -60,6 +100,7 @@ bool FrameWriterQueue::finish()
     m_ready.notify_all();
     if (m_thread.joinable())
         m_thread.join();
+    recordTrailingDrops();
     std::lock_guard lock(m_mutex);
     return !m_failed;
 }
@@ -74,6 +115,18 @@ std::uint64_t FrameWriterQueue::queued() const
 {
     std::lock_guard lock(m_mutex);
     return m_frames.size() + (m_busy ? 1 : 0);
+}
+
+std::size_t FrameWriterQueue::queuedBytes() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_bytes;
+}
+
+std::size_t FrameWriterQueue::peakBytes() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_peakBytes;
 }
 
 std::uint64_t FrameWriterQueue::rejected() const

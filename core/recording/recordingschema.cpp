@@ -1,5 +1,7 @@
 #include "recordingschema.h"
 
+#include <iterator>
+
 namespace radar::recording {
 namespace {
 
@@ -58,6 +60,31 @@ CREATE TABLE annotations(
   seq INTEGER);
 )sql";
 
+// What version 3 changes: device_angles.value may be NULL, an angle that became unknown (a NaN
+// on the frame). SQLite cannot drop NOT NULL in place, so the table is rebuilt with its rows.
+constexpr const char *kDdlV2ToV3 = R"sql(
+CREATE TABLE device_angles_v3(
+  id INTEGER PRIMARY KEY,
+  t_ns INTEGER NOT NULL,
+  device TEXT NOT NULL,
+  value REAL);
+INSERT INTO device_angles_v3(id, t_ns, device, value) SELECT id, t_ns, device, value FROM device_angles;
+DROP TABLE device_angles;
+ALTER TABLE device_angles_v3 RENAME TO device_angles;
+)sql";
+
+// The steps from version 1: step i turns version i + 1 into version i + 2.
+constexpr const char *kSteps[] = {kDdlV1ToV2, kDdlV2ToV3};
+static_assert(std::size(kSteps) == kFormatVersion - 1, "one migration step per format version");
+
+std::string steps(int fromVersion, int toVersion)
+{
+    std::string sql;
+    for (int v = fromVersion; v < toVersion; ++v)
+        sql += kSteps[v - 1];
+    return sql;
+}
+
 std::string stamp(int version)
 {
     return "PRAGMA user_version = " + std::to_string(version) + ";\nPRAGMA application_id = " +
@@ -68,11 +95,9 @@ std::string stamp(int version)
 
 std::string RecordingSchema::ddl(int version)
 {
-    if (version == 1)
-        return kDdlV1;
-    if (version == 2)
-        return std::string(kDdlV1) + kDdlV1ToV2;
-    return {};
+    if (version < 1 || version > kFormatVersion)
+        return {};
+    return kDdlV1 + steps(1, version);
 }
 
 bool RecordingSchema::create(SqliteDb &db, std::string &error)
@@ -91,18 +116,18 @@ bool RecordingSchema::migrate(SqliteDb &db, int fromVersion, std::string &error)
 {
     if (fromVersion == kFormatVersion)
         return true;
-    if (fromVersion != 1) {
-        error = "no migration from format version " + std::to_string(fromVersion) + " (known: 1 to " +
-                std::to_string(kFormatVersion) + ")";
+    if (fromVersion < kOldestFormatVersion || fromVersion > kFormatVersion) {
+        error = "no migration from format version " + std::to_string(fromVersion) + " (known: " +
+                std::to_string(kOldestFormatVersion) + " to " + std::to_string(kFormatVersion) + ")";
         return false;
     }
-    const std::string sql = std::string("BEGIN IMMEDIATE;\n") + kDdlV1ToV2 +
+    const std::string sql = "BEGIN IMMEDIATE;\n" + steps(fromVersion, kFormatVersion) +
                             "UPDATE session SET format_version = " + std::to_string(kFormatVersion) + ";\n" +
                             stamp(kFormatVersion) + "COMMIT;";
     if (!db.exec(sql, error)) {
         std::string ignored;
         db.exec("ROLLBACK", ignored);
-        error = "cannot migrate the recording from format version 1: " + error;
+        error = "cannot migrate the recording from format version " + std::to_string(fromVersion) + ": " + error;
         return false;
     }
     return true;

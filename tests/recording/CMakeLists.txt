@@ -6,6 +6,8 @@ set(recording_test_sources
   migration_test.cpp
   replaysource_test.cpp
   roundtrip_test.cpp
+  unknownangle_test.cpp
+  writerqueue_test.cpp
 )
 set(recording_test_libs radar_recording radar_core SQLite::SQLite3 nlohmann_json::nlohmann_json)
 # The exporters' tests join when app/export is part of the build.

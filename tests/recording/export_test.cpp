@@ -10,12 +10,15 @@
 #include "npywriter.h"
 #include "recorder.h"
 #include "recordingreader.h"
+#include "recordingschema.h"
 
 #include <hdf5.h>
 
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <sys/wait.h>
@@ -195,7 +198,7 @@ TEST_F(ExportTest, Hdf5HasOneRowPerFrameAndTheConfigurationAsAttributes)
     EXPECT_EQ(readDataset<std::uint64_t>(file, "/gaps", H5T_NATIVE_UINT64, 2), (std::vector<std::uint64_t>{6, 8}));
 
     EXPECT_EQ(readStringAttribute(file, "idn"), "IGEP,Lambda-SIM,0,test");
-    EXPECT_EQ(readAttribute<std::int64_t>(file, "format_version", H5T_NATIVE_INT64), 2);
+    EXPECT_EQ(readAttribute<std::int64_t>(file, "format_version", H5T_NATIVE_INT64), kFormatVersion);
     const hid_t config = H5Gopen2(file, "/configs/config_1", H5P_DEFAULT);
     ASSERT_GE(config, 0);
     EXPECT_EQ(readAttribute<std::int64_t>(config, "samples", H5T_NATIVE_INT64), 288);
@@ -378,4 +381,61 @@ TEST(ExportOldVersion, VersionOneFixtureExportsToEveryFormat)
               (std::vector<std::uint64_t>{100, 101, 103}));
     EXPECT_EQ(readAttribute<std::int64_t>(file, "format_version", H5T_NATIVE_INT64), 1);
     H5Fclose(file);
+}
+
+// An unknown device angle (NaN on the frame, NULL in the file) is NaN in HDF5 and NumPy and an
+// empty field in CSV, like an unknown pose; the known angles beside it are untouched.
+TEST(ExportUnknownValues, UnknownAnglesAreNaNOrEmptyInEveryFormat)
+{
+    ScratchDir dir;
+    const std::string path = dir.file("nan.radrec");
+    Recorder rec;
+    ASSERT_TRUE(rec.create(path, SessionInfo{}));
+    ASSERT_TRUE(rec.addConfig(1, configJson(RadarConfig{}, 1), derivedJson(RadarConfig{})));
+    Frame known = makeIfFrame(0);
+    Frame unknown = makeIfFrame(1);
+    unknown.sweeperDeg = std::numeric_limits<float>::quiet_NaN();
+    unknown.tiltDeg = std::numeric_limits<float>::quiet_NaN();
+    ASSERT_TRUE(rec.writeFrame(known)) << rec.lastError();
+    ASSERT_TRUE(rec.writeFrame(unknown)) << rec.lastError();
+    ASSERT_TRUE(rec.close()) << rec.error();
+    RecordingReader reader;
+    std::string error;
+    ASSERT_TRUE(reader.open(path, error)) << error;
+
+    Hdf5Exporter h5;
+    ASSERT_TRUE(h5.run(reader, dir.file("nan.h5"), error)) << error;
+    const hid_t file = H5Fopen(dir.file("nan.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    const auto angles = readDataset<float>(file, "/if_288/angles", H5T_NATIVE_FLOAT, 2 * 3);
+    H5Fclose(file);
+    EXPECT_EQ(angles[0], known.sweeperDeg);
+    EXPECT_TRUE(std::isnan(angles[3]));
+    EXPECT_EQ(angles[4], unknown.panDeg);
+    EXPECT_TRUE(std::isnan(angles[5]));
+
+    NpyExporter npy;
+    ASSERT_TRUE(npy.run(reader, dir.file("npy"), error)) << error;
+    const Npy npyAngles = parseNpy(readFile(dir.file("npy/if_288_angles.npy")));
+    EXPECT_EQ(npyAngles.shape, "2, 3");
+    ASSERT_EQ(npyAngles.data.size(), 6u * 4);
+    std::array<float, 6> values{};
+    std::memcpy(values.data(), npyAngles.data.data(), npyAngles.data.size());
+    EXPECT_EQ(values[2], known.tiltDeg);
+    EXPECT_TRUE(std::isnan(values[3]));
+    EXPECT_EQ(values[4], unknown.panDeg);
+
+    CsvExporter csv;
+    ASSERT_TRUE(csv.run(reader, dir.file("nan.csv"), error)) << error;
+    std::ifstream in(dir.file("nan.csv"));
+    std::string line;
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(in, line))
+        rows.push_back(splitCsv(line));
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_EQ(rows[0][8], "sweeper_deg");
+    EXPECT_EQ(rows[2][8], "");   // sweeper unknown
+    EXPECT_FLOAT_EQ(std::stof(rows[2][9]), unknown.panDeg);
+    EXPECT_EQ(rows[2][10], "");  // tilt unknown
+    EXPECT_FLOAT_EQ(std::stof(rows[1][8]), known.sweeperDeg);
 }

@@ -111,12 +111,13 @@ TEST(RecordingGaps, WriterQueueAccountsForEveryFrameItIsHanded)
     ASSERT_TRUE(rec.addConfig(1, configJson(RadarConfig{}, 1), derivedJson(RadarConfig{})));
     std::uint64_t pushed = 0;
     {
-        FrameWriterQueue queue(rec, 8); // small: some frames of a fast burst are dropped
+        // Room for about 8 frames: some frames of a fast burst are dropped.
+        FrameWriterQueue queue(rec, 8 * FrameWriterQueue::frameBytes(makeIfFrame(0)));
         for (std::uint64_t seq = 0; seq < 3000; ++seq, ++pushed)
             ASSERT_TRUE(queue.push(makeIfFrame(seq)));
         ASSERT_TRUE(queue.finish());
         EXPECT_EQ(rec.framesWritten() + queue.dropped(), pushed);
-        EXPECT_LE(rec.framesMissed(), queue.dropped());
+        EXPECT_EQ(rec.framesMissed(), queue.dropped()); // inside the recording or at its end
         EXPECT_EQ(queue.queued(), 0u);
         EXPECT_FALSE(queue.push(makeIfFrame(5000))); // finished: refuses
     }
