@@ -1,6 +1,7 @@
 # driver/: SCPI protocol code, the radar server lambda-radard with its backends, and the clients.
 add_subdirectory(protocol)
 add_subdirectory(server)
+add_subdirectory(wire)
 add_subdirectory(syncclient)
 if(RADAR_BUILD_GUI)
   add_subdirectory(client)

@@ -1,5 +1,7 @@
 #include "radarclient.h"
 
+#include "answerkind.h"
+#include "answerreader.h"
 #include "configjson.h"
 #include "framecodec.h"
 #include "validation.h"
@@ -51,6 +53,7 @@ public:
         QString command;
         bool query = false;
         bool suffix = true;      // ";:SYST:ERR?" appended: one more answer follows
+        wire::AnswerKind kind = wire::AnswerKind::Text; // what the query answers first
         bool haveAnswer = false;
         QByteArray answer;
         Done done;
@@ -85,7 +88,7 @@ public:
     int connectTimeoutMs = 3000;
     int firstDelayMs = 500, maxDelayMs = 10000, delayMs = 500;
     std::deque<Pending> pending;
-    QByteArray buffer;
+    wire::AnswerReader reader;
     std::vector<radar::Frame> batch;
 
     bool streaming = false;
@@ -112,7 +115,7 @@ public:
     {
         if (!wanted)
             return;
-        buffer.clear();
+        reader.clear();
         pending.clear();
         if (state != RadarClient::State::Lost && state != RadarClient::State::Refused)
             setState(RadarClient::State::Connecting, QObject::tr("connecting to %1:%2").arg(host).arg(port));
@@ -134,6 +137,7 @@ public:
     {
         connectTimer->stop();
         failPending(why);
+        reader.clear(); // what is left belongs to the connection being dropped
         fetchesOut = 0;
         if (lockHeld) {
             lockHeld = false;
@@ -164,6 +168,7 @@ public:
         p.command = command;
         p.query = query;
         p.suffix = !(query && isErrorQuery(command));
+        p.kind = query ? wire::answerKindOf(command.toStdString()) : wire::AnswerKind::Text;
         p.done = std::move(done);
         QByteArray line = command.toLatin1();
         if (p.suffix)
@@ -186,13 +191,31 @@ public:
                             false);
             identity = QString::fromLatin1(answer);
             if (token.isEmpty())
-                return ready();
+                return probeAccess();
             send(QStringLiteral("SYST:AUTH ") + quoted(token), false, [this](bool ok2, const QByteArray &, int, const QString &err) {
                 if (!ok2)
-                    return fail(RadarClient::State::AuthFailed, QObject::tr("authentication failed: %1").arg(err), false);
+                    return needToken(QObject::tr("the server refused the token: %1").arg(err));
                 ready();
             });
         });
+    }
+
+    // Without a token, one query that needs authentication tells whether the server wants one
+    // (a lock holder never refuses queries, so -203 here can only mean that).
+    void probeAccess()
+    {
+        send(QStringLiteral("SYST:LOCK?"), true, [this](bool ok, const QByteArray &, int code, const QString &) {
+            if (!ok && code == -203)
+                return needToken(QObject::tr("the server needs a token"));
+            ready();
+        });
+    }
+
+    // Retrying with the same token cannot help: stop, and let the user give one.
+    void needToken(const QString &why)
+    {
+        fail(RadarClient::State::AuthFailed, why, false);
+        emit q->tokenNeeded(why);
     }
 
     void ready()
@@ -212,7 +235,7 @@ public:
             return;
         bool connected = state == RadarClient::State::Connected;
         fail(connected || everConnected ? RadarClient::State::Lost : RadarClient::State::Refused,
-             connected ? QObject::tr("connection lost: %1").arg(socket->errorString())
+             connected ? withCutOff(QObject::tr("connection lost: %1").arg(socket->errorString()))
                        : QObject::tr("cannot connect to %1:%2: %3").arg(host).arg(port).arg(socket->errorString()),
              true);
     }
@@ -220,48 +243,43 @@ public:
     void onDisconnected()
     {
         if (wanted && state == RadarClient::State::Connected)
-            fail(RadarClient::State::Lost, QObject::tr("the server closed the connection"), true);
+            fail(RadarClient::State::Lost, withCutOff(QObject::tr("the server closed the connection")), true);
     }
 
-    // One complete response (a line or a block) from the buffer; false when incomplete.
-    bool takeResponse(QByteArray &out)
+    // A closing connection may cut an answer short: say so, it explains a missing frame.
+    QString withCutOff(const QString &why) const
     {
-        if (buffer.isEmpty())
-            return false;
-        if (buffer[0] == '#') {
-            if (buffer.size() < 2)
-                return false;
-            int digits = buffer[1] - '0';
-            if (digits < 1 || digits > 9) {
-                fail(RadarClient::State::Lost, QObject::tr("malformed block from the server"), true);
-                return false;
-            }
-            if (buffer.size() < 2 + digits)
-                return false;
-            qint64 len = buffer.mid(2, digits).toLongLong();
-            qint64 total = 2 + digits + len + 1;
-            if (buffer.size() < total)
-                return false;
-            out = buffer.mid(2 + digits, len);
-            buffer.remove(0, total);
-            return true;
-        }
-        int lf = buffer.indexOf('\n');
-        if (lf < 0)
-            return false;
-        out = buffer.left(lf);
-        if (out.endsWith('\r'))
-            out.chop(1);
-        buffer.remove(0, lf + 1);
-        return true;
+        const std::string cut = reader.cutOffDescription();
+        return cut.empty() ? why : QObject::tr("%1 (%2)").arg(why, QString::fromStdString(cut));
+    }
+
+    // The kind of answer the oldest pending request waits for: its query's first answer, or
+    // the SYST:ERR? line that follows it.
+    wire::AnswerKind expected() const
+    {
+        const Pending &p = pending.front();
+        return p.query && !p.haveAnswer ? p.kind : wire::AnswerKind::Text;
     }
 
     void onReadyRead()
     {
-        buffer += socket->readAll();
-        QByteArray r;
-        while (!pending.empty() && takeResponse(r))
-            handleResponse(r);
+        const QByteArray data = socket->readAll();
+        reader.append(data.constData(), static_cast<std::size_t>(data.size()));
+        std::string r;
+        while (!pending.empty()) {
+            const auto result = reader.next(expected(), r);
+            if (result == wire::AnswerReader::Result::Incomplete)
+                break;
+            if (result == wire::AnswerReader::Result::Malformed) {
+                // The stream is out of step: the next answer would be read as part of this one.
+                fail(RadarClient::State::Lost, QObject::tr("connection dropped: %1").arg(QString::fromStdString(reader.error())), true);
+                break;
+            }
+            handleResponse(QByteArray::fromStdString(r), result == wire::AnswerReader::Result::Block);
+        }
+        if (pending.empty() && reader.buffered() > wire::AnswerReader::kMaxLineBytes)
+            fail(RadarClient::State::Lost, QObject::tr("connection dropped: the server sent more than %1 bytes nobody asked for")
+                                               .arg(wire::AnswerReader::kMaxLineBytes), true);
         if (!batch.empty()) {
             std::vector<radar::Frame> frames;
             frames.swap(batch);
@@ -269,13 +287,14 @@ public:
         }
     }
 
-    void handleResponse(const QByteArray &r)
+    void handleResponse(const QByteArray &r, bool isBlock)
     {
         Pending &p = pending.front();
         int code = 0;
         QString message;
         if (p.query && !p.haveAnswer) {
-            if (p.suffix && !r.startsWith("RLF1") && parseErrorLine(r, code, message) && code != 0)
+            // A failed query sends no answer: then its first line is SYST:ERR?'s, with the error.
+            if (p.suffix && !isBlock && parseErrorLine(r, code, message) && code != 0)
                 return finish(false, {}, code, message);
             p.answer = r;
             p.haveAnswer = true;

@@ -57,6 +57,9 @@ signals:
     void commandFailed(const QString &command, int code, const QString &message);
     void lockChanged(bool held);
     void gap(quint64 missing);
+    // The server wants a token and none was given, or it refused the one given (state
+    // AuthFailed, no retry): connect again with a token from the user.
+    void tokenNeeded(const QString &reason);
 
 private:
     friend class RadarClientPrivate;

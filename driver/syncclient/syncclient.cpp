@@ -60,10 +60,10 @@ bool splitHostPort(const std::string &hostPort, std::string &host, std::uint16_t
 }
 
 SyncClient::SyncClient(SyncClient &&other) noexcept
-    : m_fd(other.m_fd), m_timeoutMs(other.m_timeoutMs), m_buffer(std::move(other.m_buffer)), m_pos(other.m_pos)
+    : m_fd(other.m_fd), m_timeoutMs(other.m_timeoutMs), m_reader(std::move(other.m_reader))
 {
     other.m_fd = -1;
-    other.m_pos = 0;
+    other.m_reader.clear();
 }
 
 SyncClient &SyncClient::operator=(SyncClient &&other) noexcept
@@ -72,10 +72,9 @@ SyncClient &SyncClient::operator=(SyncClient &&other) noexcept
         close();
         m_fd = other.m_fd;
         m_timeoutMs = other.m_timeoutMs;
-        m_buffer = std::move(other.m_buffer);
-        m_pos = other.m_pos;
+        m_reader = std::move(other.m_reader);
         other.m_fd = -1;
-        other.m_pos = 0;
+        other.m_reader.clear();
     }
     return *this;
 }
@@ -90,8 +89,7 @@ void SyncClient::close()
     if (m_fd >= 0)
         ::close(m_fd);
     m_fd = -1;
-    m_buffer.clear();
-    m_pos = 0;
+    m_reader.clear();
 }
 
 bool SyncClient::connect(const std::string &hostPort, int timeoutMs, std::string &error)
@@ -176,10 +174,6 @@ bool SyncClient::sendLine(const std::string &line, std::string &error)
 
 bool SyncClient::fill(std::string &error)
 {
-    if (m_pos > 0 && m_pos == m_buffer.size()) {
-        m_buffer.clear();
-        m_pos = 0;
-    }
     pollfd p{m_fd, POLLIN, 0};
     int r = ::poll(&p, 1, m_timeoutMs);
     if (r <= 0) {
@@ -190,86 +184,48 @@ bool SyncClient::fill(std::string &error)
     ssize_t n = ::recv(m_fd, buf, sizeof buf, 0);
     if (n <= 0) {
         error = n == 0 ? "the server closed the connection" : std::string("receive failed: ") + std::strerror(errno);
+        const std::string cut = m_reader.cutOffDescription();
+        if (!cut.empty())
+            error += " (" + cut + ")";
         close();
         return false;
     }
-    m_buffer.append(buf, static_cast<std::size_t>(n));
+    m_reader.append(buf, static_cast<std::size_t>(n));
     return true;
 }
 
-bool SyncClient::readByte(char &c, std::string &error)
+bool SyncClient::readResponse(std::string &response, bool &isBlock, std::string &error, wire::AnswerKind kind)
 {
-    while (m_pos >= m_buffer.size()) {
+    response.clear();
+    isBlock = false;
+    while (true) {
         if (m_fd < 0) {
             error = "not connected";
             return false;
         }
-        if (!fill(error))
+        switch (m_reader.next(kind, response)) {
+        case wire::AnswerReader::Result::Text:
+            return true;
+        case wire::AnswerReader::Result::Block:
+            isBlock = true;
+            return true;
+        case wire::AnswerReader::Result::Malformed:
+            error = m_reader.error();
+            close();
             return false;
-    }
-    c = m_buffer[m_pos++];
-    return true;
-}
-
-bool SyncClient::readExact(std::string &out, std::size_t n, std::string &error)
-{
-    out.clear();
-    out.reserve(n);
-    while (out.size() < n) {
-        if (m_pos >= m_buffer.size() && !fill(error))
-            return false;
-        std::size_t take = std::min(n - out.size(), m_buffer.size() - m_pos);
-        out.append(m_buffer, m_pos, take);
-        m_pos += take;
-    }
-    return true;
-}
-
-bool SyncClient::readResponse(std::string &response, bool &isBlock, std::string &error)
-{
-    response.clear();
-    isBlock = false;
-    char c = 0;
-    if (!readByte(c, error))
-        return false;
-    if (c == '#') {
-        char d = 0;
-        if (!readByte(d, error))
-            return false;
-        if (d < '1' || d > '9') {
-            error = "malformed block from the server";
-            return false;
+        case wire::AnswerReader::Result::Incomplete:
+            if (!fill(error))
+                return false;
+            break;
         }
-        std::string len;
-        if (!readExact(len, static_cast<std::size_t>(d - '0'), error))
-            return false;
-        if (len.find_first_not_of("0123456789") != std::string::npos) {
-            error = "malformed block length from the server";
-            return false;
-        }
-        if (!readExact(response, std::stoull(len), error))
-            return false;
-        char lf = 0;
-        if (!readByte(lf, error))
-            return false;
-        isBlock = true;
-        return true;
     }
-    while (c != '\n') {
-        response += c;
-        if (!readByte(c, error))
-            return false;
-    }
-    if (!response.empty() && response.back() == '\r')
-        response.pop_back();
-    return true;
 }
 
 bool SyncClient::finishWithError(std::string &error)
 {
     std::string line;
     bool block = false;
-    if (!readResponse(line, block, error))
+    if (!readResponse(line, block, error, wire::AnswerKind::Text))
         return false;
     int code = 0;
     if (block || !parseErrorLine(line, code)) {
@@ -303,7 +259,7 @@ bool SyncClient::query(const std::string &line, std::string &answer, std::string
     if (!sendLine(line + ";:SYST:ERR?", error))
         return false;
     bool block = false;
-    if (!readResponse(answer, block, error))
+    if (!readResponse(answer, block, error, wire::answerKindOf(line)))
         return false;
     int code = 0;
     // A failed query sends nothing: then the first answer is SYST:ERR?'s, with the error.

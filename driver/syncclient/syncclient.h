@@ -3,6 +3,8 @@
 // Every command and query is followed by `:SYSTem:ERRor?` on the same line, so a failure is
 // reported as the server's SCPI error instead of a silent timeout.
 
+#include "answerkind.h"
+#include "answerreader.h"
 #include "frame.h"
 
 #include <cstdint>
@@ -33,20 +35,20 @@ public:
     bool isConnected() const { return m_fd >= 0; }
 
     // Low level, for pipelining: send a raw line (LF added) and read one response (a text line
-    // without LF, or a block's bytes with isBlock set).
+    // without LF, or a block's bytes with isBlock set). `kind` is what the query answers: with
+    // Block a leading '#' starts a block, with Text it is part of the line. A malformed answer
+    // fails with the reason and closes the connection, whose stream is then out of step.
     bool sendLine(const std::string &line, std::string &error);
-    bool readResponse(std::string &response, bool &isBlock, std::string &error);
+    bool readResponse(std::string &response, bool &isBlock, std::string &error,
+                      wire::AnswerKind kind = wire::AnswerKind::Block);
 
 private:
-    bool readByte(char &c, std::string &error);
-    bool readExact(std::string &out, std::size_t n, std::string &error);
     bool fill(std::string &error);
     bool finishWithError(std::string &error);
 
     int m_fd = -1;
     int m_timeoutMs = 5000;
-    std::string m_buffer;
-    std::size_t m_pos = 0;
+    wire::AnswerReader m_reader;
 };
 
 // "HOST:PORT" -> host and port; false and a sentence when malformed.

@@ -1,4 +1,5 @@
 // The Qt client against a real in-process server (QSignalSpy inside gtest, QCoreApplication).
+#include "fakeanswerserver.h"
 #include "radarclient.h"
 #include "testserver.h"
 
@@ -283,6 +284,36 @@ TEST_F(ClientTest, WrongTokenIsAuthFailedRightTokenConnects)
     EXPECT_TRUE(waitFor([&] { return configs.count() == 1; })) << "authenticated queries work";
 }
 
+TEST_F(ClientTest, AServerThatWantsATokenIsSaidSoWhenNoneOrAWrongOneIsGiven)
+{
+    std::string path = std::string(RADAR_BINARY_DIR) + "/driver-client-token2.txt";
+    {
+        std::ofstream(path) << "tok-456\n";
+    }
+    auto o = fakeOptions();
+    o.tokenFile = path;
+    TestServer s(o);
+    RadarClient none;
+    QSignalSpy asked(&none, &RadarClient::tokenNeeded);
+    none.connectToServer("127.0.0.1", s.srv->port());
+    ASSERT_TRUE(waitFor([&] { return asked.count() == 1; })) << none.stateReason().toStdString();
+    EXPECT_EQ(none.state(), RadarClient::State::AuthFailed);
+    EXPECT_TRUE(asked.first().at(0).toString().contains("needs a token")) << asked.first().at(0).toString().toStdString();
+    RadarClient wrong;
+    QSignalSpy refused(&wrong, &RadarClient::tokenNeeded);
+    wrong.connectToServer("127.0.0.1", s.srv->port(), "nope");
+    ASSERT_TRUE(waitFor([&] { return refused.count() == 1; }));
+    EXPECT_TRUE(refused.first().at(0).toString().contains("refused the token")) << refused.first().at(0).toString().toStdString();
+
+    // Without a token on a server without one: no question, just connected.
+    TestServer open;
+    RadarClient plain;
+    QSignalSpy notAsked(&plain, &RadarClient::tokenNeeded);
+    plain.connectToServer("127.0.0.1", open.srv->port());
+    ASSERT_TRUE(waitConnected(plain));
+    EXPECT_EQ(notAsked.count(), 0);
+}
+
 TEST_F(ClientTest, StreamingResumesAfterTheServerRestarts)
 {
     uint16_t port;
@@ -316,4 +347,109 @@ TEST_F(ClientTest, StreamingResumesAfterTheServerRestarts)
     EXPECT_EQ(c.framesMissed(), 0u) << "a restart is not a gap";
     for (std::size_t i = before + 1; i < seqs.size(); ++i)
         ASSERT_EQ(seqs[i], seqs[i - 1] + 1);
+}
+
+namespace {
+
+// A scripted server for the malformed-answer tests: a Lambda identity, errors for the
+// configuration queries the client sends on connecting, and `frameReply` for MEAS:IF?.
+FakeAnswerServer::Responder scripted(std::string frameReply, bool closeAfterFrame = false)
+{
+    return [=](const std::string &line) -> FakeAnswerServer::Reply {
+        if (line.rfind("*IDN?", 0) == 0)
+            return FakeAnswerServer::identity();
+        if (line.rfind("*OPC?", 0) == 0)
+            return {"1\n0,\"No error\"\n", false};
+        if (line.rfind("SYST:LOCK?", 0) == 0)
+            return {"0\n0,\"No error\"\n", false};
+        if (line.rfind("MEAS:IF?", 0) == 0)
+            return {frameReply, closeAfterFrame};
+        if (line.rfind("SIM:SCEN?", 0) == 0)
+            return {"#1 hall\n0,\"No error\"\n", false};
+        if (line.rfind("CONF:", 0) == 0 && line.find('?') != std::string::npos)
+            return {"-113,\"Undefined header\"\n", false};
+        return FakeAnswerServer::noError();
+    };
+}
+
+struct QueryOutcome {
+    bool called = false, ok = false;
+    QByteArray answer;
+    QString error;
+};
+
+void ask(RadarClient &c, const QString &query, QueryOutcome &out)
+{
+    c.query(query, [&out](bool ok, const QByteArray &answer, const QString &error) {
+        out.called = true;
+        out.ok = ok;
+        out.answer = answer;
+        out.error = error;
+    });
+}
+
+} // namespace
+
+TEST_F(ClientTest, MalformedBlocksDropTheConnectionWithTheReasonAndReconnect)
+{
+    struct Case {
+        std::string reply, says;
+    };
+    const std::string ok = "0,\"No error\"\n";
+    const std::vector<Case> cases{
+        {"#9999999999\n" + ok, "block of 999999999 bytes"},
+        {"#71000000" + ok, "no answer is larger than"},
+        {"#0\n" + ok, "indefinite-length"},
+        {"#-5\n" + ok, "malformed block header"},
+        {"#3ab\n" + ok, "not a decimal number"},
+        {"#15abcdefgh\n" + ok, "not followed by LF"},
+    };
+    for (const auto &k : cases) {
+        FakeAnswerServer server(scripted(k.reply));
+        RadarClient c;
+        c.setReconnectDelaysMs(50, 50);
+        QStringList reasons;
+        QObject::connect(&c, &RadarClient::stateChanged, [&](RadarClient::State, const QString &why) { reasons << why; });
+        c.connectToServer("127.0.0.1", server.port());
+        ASSERT_TRUE(waitConnected(c)) << c.stateReason().toStdString();
+        QueryOutcome o;
+        ask(c, "MEAS:IF?", o);
+        ASSERT_TRUE(waitFor([&] { return o.called; }, 3000)) << k.reply << ": the query never ended";
+        EXPECT_FALSE(o.ok) << k.reply;
+        const QString all = reasons.join(" | ");
+        EXPECT_TRUE(all.contains(QString::fromStdString(k.says))) << k.reply << ": " << all.toStdString();
+        EXPECT_TRUE(waitFor([&] { return server.connections() >= 2 && c.state() == RadarClient::State::Connected; }, 5000))
+            << k.reply << ": reconnects, " << c.stateReason().toStdString();
+    }
+}
+
+TEST_F(ClientTest, ABlockCutOffByTheServerClosingSaysSo)
+{
+    FakeAnswerServer server(scripted("#3100abc", true));
+    RadarClient c;
+    c.setReconnectDelaysMs(5000, 5000);
+    c.connectToServer("127.0.0.1", server.port());
+    ASSERT_TRUE(waitConnected(c));
+    QueryOutcome o;
+    ask(c, "MEAS:IF?", o);
+    ASSERT_TRUE(waitFor([&] { return o.called && c.state() == RadarClient::State::Lost; }, 3000));
+    EXPECT_FALSE(o.ok);
+    EXPECT_TRUE(c.stateReason().contains("a block cut off after 3 of 100 bytes")) << c.stateReason().toStdString();
+}
+
+TEST_F(ClientTest, TextAnswersBeginningWithHashAreText)
+{
+    FakeAnswerServer server(scripted(""));
+    RadarClient c;
+    c.connectToServer("127.0.0.1", server.port());
+    ASSERT_TRUE(waitConnected(c));
+    QueryOutcome name, opc;
+    ask(c, "SIM:SCEN?", name);
+    ask(c, "*OPC?", opc);
+    ASSERT_TRUE(waitFor([&] { return name.called && opc.called; }, 3000));
+    EXPECT_TRUE(name.ok) << name.error.toStdString();
+    EXPECT_EQ(name.answer, "#1 hall");
+    EXPECT_TRUE(opc.ok) << opc.error.toStdString();
+    EXPECT_EQ(opc.answer, "1") << "still in step";
+    EXPECT_EQ(c.state(), RadarClient::State::Connected);
 }
