@@ -14,7 +14,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-option(RADAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# RADAR_SANITIZE (OFF, address, thread) and RADAR_FUZZ: cmake/RadarSanitizers.cmake.
 option(RADAR_BUILD_GUI "Build the Qt programs (widgets/, app/, the Qt client)" ON)
 option(RADAR_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RADAR_BUILD_BENCH "Build radar-bench (Google Benchmark)" ON)
