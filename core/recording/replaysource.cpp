@@ -2,11 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 namespace radar::recording {
 namespace {
 constexpr std::int64_t kWaitSliceNs = 20'000'000; // control calls take effect within 20 ms
 constexpr std::int64_t kSingleFramePeriodNs = 100'000'000;
+constexpr int kPeriodSampleFrames = 65; // the median step of the first frames when the mean is off
+
+std::string seconds(std::uint64_t ns)
+{
+    char text[48];
+    std::snprintf(text, sizeof text, "%.6g s", static_cast<double>(ns) / 1e9);
+    return text;
+}
 } // namespace
 
 ReplaySource::ReplaySource(ReplayClock *clock)
@@ -27,15 +37,74 @@ bool ReplaySource::open(const std::string &path, std::string &error)
         m_reader.close();
         return false;
     }
-    const std::uint64_t span = m_reader.lastTimeNs() - m_reader.firstTimeNs();
-    m_periodNs = n > 1 ? static_cast<std::int64_t>(span / (n - 1)) : kSingleFramePeriodNs;
-    m_periodNs = std::max<std::int64_t>(m_periodNs, 1);
+    estimatePeriodLocked();
     m_loops = 0;
+    m_shortened = 0;
+    m_notice.clear();
     m_seqOffset = m_timeOffset = 0;
     m_lastSeq.reset();
     m_lastT.reset();
     m_error.clear();
     return seekLocked(0);
+}
+
+// The typical frame spacing: the mean over the whole recording, unless a time jump makes it
+// meaningless (then the median step of the first frames), 100 ms for a single frame.
+void ReplaySource::estimatePeriodLocked()
+{
+    const std::uint64_t n = m_reader.frameCount();
+    const std::uint64_t first = m_reader.firstTimeNs(), last = m_reader.lastTimeNs();
+    m_periodNs = kSingleFramePeriodNs;
+    if (n < 2)
+        return;
+    if (last >= first && (last - first) / (n - 1) <= static_cast<std::uint64_t>(kMaxStepNs)) {
+        m_periodNs = std::max<std::int64_t>(static_cast<std::int64_t>((last - first) / (n - 1)), 1);
+        return;
+    }
+    std::vector<std::int64_t> steps;
+    FrameCursor cursor = m_reader.cursor(0);
+    Frame frame;
+    std::string error;
+    std::optional<std::uint64_t> previous;
+    for (int i = 0; i < kPeriodSampleFrames && cursor.next(frame, error); ++i) {
+        if (previous && frame.tNs > *previous && frame.tNs - *previous <= static_cast<std::uint64_t>(kMaxStepNs))
+            steps.push_back(static_cast<std::int64_t>(frame.tNs - *previous));
+        previous = frame.tNs;
+    }
+    if (steps.empty())
+        return;
+    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+    m_periodNs = steps[steps.size() / 2];
+}
+
+void ReplaySource::startTimelineLocked(const Frame &first)
+{
+    m_nextRec = 0;
+    m_fetchedT = first.tNs;
+    m_nextStep = -1;
+}
+
+// Unsigned arithmetic: any two recorded values give a defined step, even across 2^63.
+void ReplaySource::stepTimelineLocked(const Frame &next)
+{
+    const std::uint64_t previous = m_fetchedT;
+    m_fetchedT = next.tNs;
+    if (next.tNs >= previous && next.tNs - previous <= static_cast<std::uint64_t>(kMaxStepNs)) {
+        m_nextRec += static_cast<std::int64_t>(next.tNs - previous);
+        m_nextStep = -1;
+        return;
+    }
+    m_nextStep = m_periodNs;
+    m_nextRec += m_periodNs;
+    if (m_shortened++ == 0) {
+        const bool back = next.tNs < previous;
+        m_notice = "replay: frame " + std::to_string(m_cursor.index() - 1) + " (seq " + std::to_string(next.seq) +
+                   ") is stamped " + seconds(back ? previous - next.tNs : next.tNs - previous) +
+                   (back ? " before" : " after") + " the frame before it; it is replayed " + seconds(
+                       static_cast<std::uint64_t>(m_periodNs)) +
+                   " after it instead (recorded steps back in time or longer than " +
+                   seconds(static_cast<std::uint64_t>(kMaxStepNs)) + " are shortened to one frame period)";
+    }
 }
 
 std::uint64_t ReplaySource::frameCount() const
@@ -81,7 +150,7 @@ void ReplaySource::setAsFastAsPossible(bool on)
 {
     std::lock_guard lock(m_mutex);
     if (m_fast && !on && m_next) // resume real-time pacing from the next frame
-        anchorLocked(m_clock->nowNs(), static_cast<std::int64_t>(m_next->tNs));
+        anchorLocked(m_clock->nowNs(), m_nextRec);
     m_fast = on;
 }
 
@@ -140,9 +209,9 @@ bool ReplaySource::seekLocked(std::uint64_t index)
     m_next.reset();
     m_ended = false;
     m_discontinuity = m_lastSeq.has_value();
-    if (!fetchLocked())
+    if (!fetchLocked(true))
         return false;
-    anchorLocked(m_clock->nowNs(), static_cast<std::int64_t>(m_next->tNs));
+    anchorLocked(m_clock->nowNs(), m_nextRec);
     return true;
 }
 
@@ -175,12 +244,16 @@ bool ReplaySource::seekTime(std::uint64_t tNs)
     return seekLocked(*index);
 }
 
-bool ReplaySource::fetchLocked()
+bool ReplaySource::fetchLocked(bool startsTimeline)
 {
     Frame frame;
     std::string error;
     if (m_cursor.next(frame, error)) {
         m_index = m_cursor.index() - 1;
+        if (startsTimeline)
+            startTimelineLocked(frame);
+        else
+            stepTimelineLocked(frame);
         m_next = std::move(frame);
         return true;
     }
@@ -214,9 +287,9 @@ bool ReplaySource::wrapLocked()
         return false;
     }
     m_index = 0;
+    startTimelineLocked(frame);
     m_next = std::move(frame);
-    anchorLocked(lastDue + static_cast<std::int64_t>(static_cast<double>(m_periodNs) / m_speed),
-                 static_cast<std::int64_t>(m_next->tNs));
+    anchorLocked(lastDue + static_cast<std::int64_t>(static_cast<double>(m_periodNs) / m_speed), m_nextRec);
     return true;
 }
 
@@ -224,7 +297,7 @@ std::int64_t ReplaySource::dueLocked() const
 {
     if (!m_next)
         return m_clock->nowNs();
-    const std::int64_t ahead = static_cast<std::int64_t>(m_next->tNs) - m_anchorRec;
+    const std::int64_t ahead = m_nextRec - m_anchorRec;
     if (m_speed == 1.0)
         return m_anchorWall + ahead;
     return m_anchorWall + static_cast<std::int64_t>(std::ceil(static_cast<double>(ahead) / m_speed));
@@ -246,11 +319,13 @@ void ReplaySource::emitLocked(Frame &frame)
     m_next.reset();
     if (m_monotonic) {
         if (m_discontinuity && m_lastSeq) {
-            m_seqOffset = static_cast<std::int64_t>(*m_lastSeq + 1) - static_cast<std::int64_t>(frame.seq);
-            m_timeOffset = static_cast<std::int64_t>(*m_lastT) + m_periodNs - static_cast<std::int64_t>(frame.tNs);
+            m_seqOffset = *m_lastSeq + 1 - frame.seq;
+            m_timeOffset = *m_lastT + static_cast<std::uint64_t>(m_periodNs) - frame.tNs;
+        } else if (m_nextStep >= 0 && m_lastT) { // a shortened step: the wire sees it too
+            m_timeOffset = *m_lastT + static_cast<std::uint64_t>(m_nextStep) - frame.tNs;
         }
-        frame.seq = static_cast<std::uint64_t>(static_cast<std::int64_t>(frame.seq) + m_seqOffset);
-        frame.tNs = static_cast<std::uint64_t>(static_cast<std::int64_t>(frame.tNs) + m_timeOffset);
+        frame.seq += m_seqOffset;
+        frame.tNs += m_timeOffset;
     }
     m_discontinuity = false;
     m_lastSeq = frame.seq;
@@ -269,7 +344,7 @@ bool ReplaySource::poll(Frame &frame)
     emitLocked(frame);
     ++m_index;
     if (fetchLocked() && m_fast)
-        anchorLocked(due, static_cast<std::int64_t>(m_next->tNs));
+        anchorLocked(due, m_nextRec);
     return true;
 }
 
@@ -312,6 +387,24 @@ const ConfigRecord *ReplaySource::config(std::uint32_t configId) const
 {
     std::lock_guard lock(m_mutex);
     return m_reader.config(configId);
+}
+
+std::string ReplaySource::notice() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_notice;
+}
+
+std::uint64_t ReplaySource::shortenedSteps() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_shortened;
+}
+
+std::int64_t ReplaySource::framePeriodNs() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_periodNs;
 }
 
 std::optional<std::uint32_t> ReplaySource::nextConfigId() const

@@ -8,6 +8,11 @@
 // after a loop or a backward seek, emitted seq and t_ns continue from the last emitted values
 // instead of jumping back; gaps inside the recording are kept. Off by default: the GUI shows
 // the recorded values.
+//
+// Recorded times are not trusted for pacing: a step back in time, or a gap longer than
+// kMaxStepNs (a clock that jumped, a frame stamped 1e18 ns), is replayed as one typical frame
+// period, so no timestamp can make the replay wait for years; notice() says so once. In
+// monotonic mode the emitted t_ns take the same short step.
 
 #include "framesource.h"
 #include "recordingreader.h"
@@ -23,6 +28,9 @@ namespace radar::recording {
 
 class ReplaySource final : public FrameSource {
 public:
+    // Longer recorded gaps (and any step back in time) are replayed as one frame period.
+    static constexpr std::int64_t kMaxStepNs = 10'000'000'000;
+
     explicit ReplaySource(ReplayClock *clock = nullptr); // nullptr: a steady clock of its own
     ~ReplaySource() override;
 
@@ -58,15 +66,23 @@ public:
     std::string error() const override;
     const ConfigRecord *config(std::uint32_t configId) const override;
     std::string lastError() const;
+    // Why the replay's pace differs from the recorded times (the first shortened step, by frame
+    // index and seq); empty when it does not. shortenedSteps() counts every such step.
+    std::string notice() const;
+    std::uint64_t shortenedSteps() const;
+    std::int64_t framePeriodNs() const;  // the step a shortened gap or a loop takes, at speed 1
 
 private:
-    bool fetchLocked();          // makes m_next hold frame m_index (or marks the end)
+    bool fetchLocked(bool startsTimeline = false); // m_next := the cursor's next frame (or the end)
     bool wrapLocked();           // loop back to the first frame
     std::int64_t dueLocked() const;
     std::int64_t recPosLocked(std::int64_t now) const;
     void anchorLocked(std::int64_t wallNs, std::int64_t recNs);
     bool seekLocked(std::uint64_t index);
     void emitLocked(Frame &frame);
+    void estimatePeriodLocked();
+    void startTimelineLocked(const Frame &first);
+    void stepTimelineLocked(const Frame &next);
 
     mutable std::mutex m_mutex;
     std::unique_ptr<ReplayClock> m_ownClock;
@@ -77,18 +93,24 @@ private:
     std::uint64_t m_index = 0;
     double m_speed = 1.0;
     bool m_fast = false, m_loop = false, m_monotonic = false, m_paused = false, m_ended = false;
+    // Pacing runs on a replay timeline, not on recorded t_ns: m_nextRec is where m_next sits on
+    // it, reached from the frame before by the recorded step (clamped, see kMaxStepNs). It
+    // restarts at 0 at every seek and loop, so it stays far from overflow whatever t_ns hold.
+    std::int64_t m_nextRec = 0;
+    std::uint64_t m_fetchedT = 0;  // recorded t_ns of m_next
+    std::int64_t m_nextStep = -1;  // shortened step into m_next, -1 when the recorded one holds
     std::int64_t m_anchorWall = 0;
-    // Recorded time (ns) that corresponds to m_anchorWall. Integers: a double cannot hold ns
-    // since the epoch to better than 256 ns.
-    std::int64_t m_anchorRec = 0;
+    std::int64_t m_anchorRec = 0;  // timeline position that corresponds to m_anchorWall
     std::int64_t m_pausedRec = 0;
     std::uint64_t m_loops = 0;
-    std::int64_t m_seqOffset = 0, m_timeOffset = 0;
+    // Added modulo 2^64 to what is emitted in monotonic mode: well defined for any recorded value.
+    std::uint64_t m_seqOffset = 0, m_timeOffset = 0;
     std::optional<std::uint64_t> m_lastSeq, m_lastT;  // last emitted (after offsets)
     bool m_discontinuity = false;  // the next frame follows a loop or seek
     std::int64_t m_lastDue = 0;    // when the last emitted frame was due
     std::int64_t m_periodNs = 0;   // typical frame spacing, for the step across a loop
-    std::string m_error, m_lastError;
+    std::uint64_t m_shortened = 0;
+    std::string m_error, m_lastError, m_notice;
 };
 
 } // namespace radar::recording

@@ -2,7 +2,9 @@
 // Backend "replay": serves a recording (core/recording's ReplaySource) through the protocol, as
 // if it were the live radar: its IF frames at their recorded pace (or as fast as possible),
 // each with its recorded configuration, pose and device angles, looping at the end. The
-// configuration cannot be changed (-221); there are no motion devices (-241).
+// configuration cannot be changed (-221); there are no motion devices (-241). Recorded time jumps
+// (a step back, or a gap beyond ReplaySource::kMaxStepNs) are served as one frame period, and
+// the first one is logged to stderr.
 
 #include "backend.h"
 
@@ -30,11 +32,13 @@ public:
 
 private:
     bool configOf(std::uint32_t recordedId, RadarConfig &out, std::string &error);
+    void logNoticeOnce();
 
     std::string m_path;
     bool m_fast;
     std::unique_ptr<recording::ReplaySource> m_source;
     std::map<std::uint32_t, RadarConfig> m_configs; // recorded config_id -> configuration
+    bool m_noticeLogged = false;
 };
 
 } // namespace radar::server

@@ -10,15 +10,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 
 using namespace radar;
 using namespace radar::test;
 
 namespace {
 
-std::string writeRecording()
+std::string writeRecording(std::uint64_t jumpAt = ~0ULL, const std::string &name = "driver-replay-test.sqlite")
 {
-    std::string path = std::string(RADAR_BINARY_DIR) + "/driver-replay-test.sqlite";
+    std::string path = std::string(RADAR_BINARY_DIR) + "/" + name;
     std::filesystem::remove(path);
     recording::Recorder rec;
     recording::SessionInfo session;
@@ -33,6 +34,8 @@ std::string writeRecording()
         Frame f;
         f.seq = static_cast<std::uint64_t>(100 + i);
         f.tNs = 1'700'000'000'000'000'000ull + static_cast<std::uint64_t>(i) * 4'000'000ull;
+        if (static_cast<std::uint64_t>(i) >= jumpAt) // a clock that leapt 1e18 ns (31 years) ahead
+            f.tNs += 1'000'000'000'000'000'000ull;
         f.configId = i < 10 ? 7 : 9;
         f.kind = FrameKind::If;
         f.ifCodes.assign(i < 10 ? 288 : 256, static_cast<std::int16_t>(i));
@@ -97,4 +100,36 @@ TEST(ReplayBackend, MissingRecordingFailsToStart)
     std::string error;
     EXPECT_FALSE(srv.start(error));
     EXPECT_FALSE(error.empty());
+}
+
+// A recording whose clock leaps 31 years forward at frame 10 is served at its pace all the
+// same (the leap shortened to one frame period): before, the server waited for the leap and
+// served nothing from frame 10 on, forever. Real-time pace (4 ms frames), not as fast as possible.
+TEST(ReplayBackend, TimeJumpInTheRecordingDoesNotStopServing)
+{
+    server::ServerOptions o;
+    o.backend = "replay";
+    o.recordingPath = writeRecording(10, "driver-replay-jump.sqlite");
+    o.fast = false;
+    TestServer s(o);
+    ASSERT_TRUE(s.started);
+    auto c = s.connect();
+    std::string error;
+    ASSERT_TRUE(c.command("INIT:CONT ON", error)) << error;
+    std::set<std::int16_t> values;
+    Frame f;
+    ASSERT_TRUE(c.queryFrame("FETC:IF? 0", f, error)) << error;
+    std::uint64_t last = f.seq, lastT = f.tNs;
+    values.insert(f.ifCodes.at(0));
+    // 40 frames: every recorded one, in the second pass too. FETC waits at most 2 s for a frame.
+    for (int i = 0; i < 40; ++i) {
+        ASSERT_TRUE(c.queryFrame("FETC:IF? " + std::to_string(last), f, error))
+            << error << " (after " << values.size() << " distinct frames)";
+        EXPECT_GT(f.tNs, lastT);
+        EXPECT_LT(f.tNs - lastT, 10'000'000'000ull) << "the wire saw the leap";
+        last = f.seq;
+        lastT = f.tNs;
+        values.insert(f.ifCodes.at(0));
+    }
+    EXPECT_EQ(values.size(), 20u);
 }

@@ -6,6 +6,7 @@ set(recording_test_sources
   migration_test.cpp
   replaysource_test.cpp
   roundtrip_test.cpp
+  timejump_test.cpp
   unknownangle_test.cpp
   writerqueue_test.cpp
 )
