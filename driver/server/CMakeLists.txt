@@ -14,6 +14,7 @@ add_library(radar_driver STATIC
   servercore.cpp
   simbackend.cpp
   spidevbackend.cpp
+  taskworker.cpp
   tonegenerator.cpp
 )
 target_include_directories(radar_driver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

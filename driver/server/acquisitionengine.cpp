@@ -44,8 +44,8 @@ private:
     SignalChain m_chain;
 };
 
-AcquisitionEngine::AcquisitionEngine(std::unique_ptr<Backend> backend, bool fast, std::size_t ringFrames)
-    : m_backend(std::move(backend)), m_fast(fast), m_ring(ringFrames), m_epoch(std::chrono::steady_clock::now())
+AcquisitionEngine::AcquisitionEngine(std::unique_ptr<Backend> backend, bool fast, std::size_t ringFrames, std::size_t ringBytes)
+    : m_backend(std::move(backend)), m_fast(fast), m_ring(ringFrames, ringBytes), m_epoch(std::chrono::steady_clock::now())
 {
     for (int i = 0; i < 2; ++i)
         m_free.push_back(std::make_unique<Capture>());

@@ -25,7 +25,7 @@ namespace radar::server {
 
 class AcquisitionEngine {
 public:
-    AcquisitionEngine(std::unique_ptr<Backend> backend, bool fast, std::size_t ringFrames);
+    AcquisitionEngine(std::unique_ptr<Backend> backend, bool fast, std::size_t ringFrames, std::size_t ringBytes = SIZE_MAX);
     ~AcquisitionEngine();
 
     bool start(std::string &error);

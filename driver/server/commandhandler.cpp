@@ -102,6 +102,11 @@ std::vector<std::string> CommandHandler::headers() const
 
 void CommandHandler::execute(Connection &conn, const ProgramUnit &unit)
 {
+    execute(conn, ProgramUnit(unit));
+}
+
+void CommandHandler::execute(Connection &conn, ProgramUnit &&unit)
+{
     if (unit.error.failed()) {
         conn.errors.push(unit.error);
         return;

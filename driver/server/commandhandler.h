@@ -6,6 +6,7 @@
 #include "acquisitionengine.h"
 #include "commandtable.h"
 #include "connection.h"
+#include "taskworker.h"
 
 #include <functional>
 #include <string>
@@ -19,6 +20,7 @@ struct ServerShared {
     std::uint64_t lockHolder = 0; // connection id, 0 = free
     std::string identity;         // the *IDN? answer
     std::function<void(const std::string &)> log;
+    TaskWorker *tasks = nullptr;  // slow jobs off the network thread; null: run them in place
 };
 
 class CommandHandler {
@@ -26,6 +28,8 @@ public:
     explicit CommandHandler(ServerShared &shared);
 
     void execute(Connection &conn, const protocol::ProgramUnit &unit);
+    // The same, with the unit the handler's to consume (a 4 MiB scene is moved on, not copied).
+    void execute(Connection &conn, protocol::ProgramUnit &&unit);
     // Finishes the connection's wait when its data is there or its deadline passed; true then.
     bool resume(Connection &conn, double nowS);
     std::vector<std::string> headers() const;
@@ -35,7 +39,7 @@ public:
 
 private:
     enum class Guard { None, Config, Acquisition, Motion, Simulation };
-    using Handler = std::function<protocol::ScpiError(Connection &, const protocol::ProgramUnit &)>;
+    using Handler = std::function<protocol::ScpiError(Connection &, protocol::ProgramUnit &)>;
     struct Entry {
         std::string pattern;
         Handler query;
@@ -58,6 +62,7 @@ private:
     protocol::ScpiError changeConfig(const std::function<protocol::ScpiError(RadarConfig &)> &change);
     protocol::ScpiError startFetch(Connection &conn, const protocol::ProgramUnit &unit, FrameData data);
     protocol::ScpiError startMeasure(Connection &conn, const protocol::ProgramUnit &unit, FrameData data);
+    protocol::ScpiError startTask(Connection &conn, const protocol::ProgramUnit &unit, TaskWorker::Job job);
     protocol::ScpiError wrongToken(Connection &conn);
     protocol::ScpiError needMotion() const;
     protocol::ScpiError needSimulation() const;

@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <limits>
+#include <memory>
 
 namespace radar::server {
 
@@ -90,6 +93,22 @@ ScpiError CommandHandler::startMeasure(Connection &conn, const ProgramUnit &unit
     return {};
 }
 
+// Parks the connection until `job` ran on the task worker; its error, if any, then enters the
+// queue before any later unit of this connection runs.
+ScpiError CommandHandler::startTask(Connection &conn, const ProgramUnit &unit, TaskWorker::Job job)
+{
+    if (!m_shared.tasks)
+        return job();
+    Wait w;
+    w.kind = Wait::Kind::Task;
+    w.header = unit.header;
+    w.deadlineS = std::numeric_limits<double>::infinity(); // a job always finishes
+    w.task = m_shared.tasks->submit(std::move(job));
+    conn.wait = w;
+    resume(conn, m_engine.nowS());
+    return {};
+}
+
 bool CommandHandler::resume(Connection &conn, double nowS)
 {
     Wait &w = conn.wait;
@@ -117,6 +136,16 @@ bool CommandHandler::resume(Connection &conn, double nowS)
                                         " within 2 s; is continuous acquisition on (INITiate:CONTinuous ON)?");
         break;
     }
+    case Wait::Kind::Task:
+        if (!w.task->done.load(std::memory_order_acquire))
+            return false;
+        if (w.parsed) {
+            conn.units = std::move(*w.parsed);
+            conn.unitIndex = 0;
+        }
+        if (w.task->error.failed())
+            conn.errors.push(w.task->error);
+        break;
     case Wait::Kind::Measure:
         if (m_engine.ring().bySeq(w.ticket, entry)) {
             answerFrame(conn, entry, w.data);
@@ -268,17 +297,27 @@ void CommandHandler::addSimulation()
             }
             c.sendLine(std::move(name));
             return ScpiError{};
-        }, [this](Connection &, const ProgramUnit &u) {
+        }, [this](Connection &c, ProgramUnit &u) {
             if (auto e = needSimulation(); e.failed())
                 return e;
             if (auto e = protocol::expectCount(u, 1); e.failed())
                 return e;
             if (u.params[0].type == Parameter::Type::Token)
                 return ScpiError{DataTypeError, "SIM:SCEN takes the scene JSON as a block #<d><len><json> or a quoted string"};
-            std::string error;
-            if (!m_engine.backend().simulation()->setSceneText(u.params[0].text, error))
-                return ScpiError{IllegalParameterValue, "scene refused: " + error};
-            return ScpiError{};
+            // Parsing and building up to 4 MiB of scene takes far too long for the network thread;
+            // even copying it would take tens of ms (fresh pages): it is moved to the task worker.
+            auto text = std::make_shared<const std::string>(std::move(u.params[0].text));
+            SimulationControl *sim = m_engine.backend().simulation();
+            return startTask(c, u, [sim, text] {
+                std::string error;
+                try {
+                    if (!sim->setSceneText(*text, error))
+                        return ScpiError{IllegalParameterValue, "scene refused: " + error};
+                } catch (const std::exception &e) { // the parser reports its errors; this is the last line
+                    return ScpiError{IllegalParameterValue, std::string("scene refused: ") + e.what()};
+                }
+                return ScpiError{};
+            });
         }, Guard::Simulation);
     add("SIMulation:SENSor", nullptr, [this](Connection &, const ProgramUnit &u) {
             if (auto e = needSimulation(); e.failed())

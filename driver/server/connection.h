@@ -1,15 +1,17 @@
 #pragma once
 // One client connection's state on the network side: input framing, the program units still
 // to execute, the error queue, authentication, output queue and the wait (FETCh, MEASure,
-// *OPC?) that holds back its later commands so answers stay in order.
+// *OPC?, a job on the task worker) that holds back its later commands so answers stay in order.
 
 #include "errorqueue.h"
 #include "framering.h"
 #include "messageframer.h"
 #include "scpiparser.h"
+#include "taskworker.h"
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,7 @@ namespace radar::server {
 enum class FrameData { If, Spectrum, Targets };
 
 struct Wait {
-    enum class Kind { None, Fetch, Measure, Opc, Wai };
+    enum class Kind { None, Fetch, Measure, Opc, Wai, Task };
     Kind kind = Kind::None;
     FrameData data = FrameData::If;
     bool newest = false;          // FETCh without after_seq
@@ -26,6 +28,8 @@ struct Wait {
     std::uint64_t ticket = 0;     // MEASure: the seq of its acquisition
     double deadlineS = 0;
     std::string header;
+    std::shared_ptr<const TaskResult> task; // Task: the job's result
+    std::shared_ptr<std::vector<protocol::ProgramUnit>> parsed; // Task: a message parsed off the network thread
 };
 
 struct Connection {
@@ -50,6 +54,7 @@ struct Connection {
     std::deque<SharedBytes> output;
     std::size_t outputOffset = 0; // bytes of output.front() already sent
     std::size_t outputBytes = 0;
+    double lastProgressS = 0;     // engine time a byte of output last went out (or none waited)
 
     void send(SharedBytes bytes)
     {

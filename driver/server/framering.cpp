@@ -4,12 +4,29 @@
 
 namespace radar::server {
 
+std::size_t RingEntry::bytes() const
+{
+    std::size_t n = 0;
+    for (const SharedBytes *b : {&ifBlock, &spectrumBlock, &targetsLine}) {
+        if (*b)
+            n += (*b)->size();
+    }
+    return n;
+}
+
 void FrameRing::push(RingEntry entry)
 {
-    std::lock_guard lock(m_mutex);
-    m_entries.push_back(std::move(entry));
-    while (m_entries.size() > m_capacity)
-        m_entries.pop_front();
+    std::deque<RingEntry> evicted; // freed after the lock: readers never wait for that
+    {
+        std::lock_guard lock(m_mutex);
+        m_bytes += entry.bytes();
+        m_entries.push_back(std::move(entry));
+        while (m_entries.size() > m_capacity || (m_bytes > m_byteBudget && m_entries.size() > 1)) {
+            m_bytes -= m_entries.front().bytes();
+            evicted.push_back(std::move(m_entries.front()));
+            m_entries.pop_front();
+        }
+    }
 }
 
 bool FrameRing::after(std::uint64_t afterSeq, RingEntry &out) const
@@ -48,10 +65,17 @@ std::size_t FrameRing::size() const
     return m_entries.size();
 }
 
+std::size_t FrameRing::bytes() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_bytes;
+}
+
 void FrameRing::clear()
 {
     std::lock_guard lock(m_mutex);
     m_entries.clear();
+    m_bytes = 0;
 }
 
 std::string makeBlock(const std::uint8_t *data, std::size_t size)

@@ -49,4 +49,9 @@ bool RadarServer::running() const
     return m_core && m_core->running();
 }
 
+ServerStats RadarServer::stats() const
+{
+    return m_core ? m_core->stats() : ServerStats{};
+}
+
 } // namespace radar::server

@@ -18,11 +18,23 @@ struct ServerOptions {
     std::string recordingPath;     // replay backend
     bool fast = false;             // acquire as fast as possible instead of the module's pace
     std::string spiDevice = "/dev/spidev1.0"; // spidev backend
-    std::size_t ringFrames = 2048;  // recent frames kept for FETCh
+    std::size_t ringFrames = 2048;  // recent frames kept for FETCh ...
+    std::size_t ringBytes = 64u << 20; // ... and at most this many bytes of them (oldest leave first)
     std::size_t maxClients = 64;
     std::size_t clientQueueBytes = 16u << 20; // a client whose unsent output exceeds this is dropped
+    double stalledClientTimeoutS = 60.0; // ... and one whose answers wait this long with no byte read
     double authTimeoutS = 10.0;    // with a token: a connection not authenticated by then is closed
     bool quiet = false;            // no log lines on stderr
+};
+
+// What the server holds in memory, for tests and monitoring.
+struct ServerStats {
+    std::size_t outputCapBytes = 0;    // a connection's answers are produced only while fewer wait
+    std::size_t peakOutputBytes = 0;   // the most unsent answer bytes one connection ever had
+    std::size_t queuedOutputBytes = 0; // unsent answer bytes of all connections now
+    std::size_t ringFrames = 0;
+    std::size_t ringBytes = 0;
+    std::size_t connections = 0;
 };
 
 class ServerCore;
@@ -41,6 +53,7 @@ public:
     std::string host() const;
     void stop();
     bool running() const;
+    ServerStats stats() const;
 
 private:
     ServerOptions m_options;

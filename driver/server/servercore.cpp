@@ -8,6 +8,7 @@
 #include <cstring>
 #include <ctime>
 #include <fcntl.h>
+#include <limits>
 #include <fstream>
 #include <iostream>
 #include <netdb.h>
@@ -136,10 +137,12 @@ bool ServerCore::start(std::string &error)
     auto backend = makeBackend(bo, error);
     if (!backend)
         return false;
-    m_engine = std::make_unique<AcquisitionEngine>(std::move(backend), m_options.fast, m_options.ringFrames);
+    m_engine = std::make_unique<AcquisitionEngine>(std::move(backend), m_options.fast, m_options.ringFrames, m_options.ringBytes);
     m_shared.engine = m_engine.get();
     m_shared.identity = std::string(kProjectName) + "," + m_engine->backend().model() + "," + m_engine->backend().serial() + "," + kVersion;
     m_shared.log = [this](const std::string &line) { log(line); };
+    m_tasks = std::make_unique<TaskWorker>([this] { wake(); });
+    m_shared.tasks = m_tasks.get();
     m_handler = std::make_unique<CommandHandler>(m_shared);
     if (!openListener(error))
         return false;
@@ -167,6 +170,8 @@ void ServerCore::stop()
     }
     if (m_thread.joinable())
         m_thread.join();
+    if (m_tasks)
+        m_tasks->stop(); // before the engine: a job may be using its backend
     if (m_engine) {
         m_engine->setFrameListener({});
         m_engine->stop();
@@ -184,6 +189,8 @@ void ServerCore::stop()
 
 void ServerCore::wake()
 {
+    if (m_wakeFd < 0)
+        return;
     if (m_wakePending.exchange(true))
         return;
     std::uint64_t one = 1;
@@ -253,13 +260,19 @@ void ServerCore::loop()
         closeUnauthenticated();
         // Connections marked closing (dropped, or done after EOF) leave once their output went out.
         std::vector<std::uint64_t> done;
+        double now = m_engine->nowS();
+        std::size_t queued = 0;
         for (auto &[id, conn] : m_connections) {
+            dropStalled(*conn, now);
+            queued += conn->outputBytes;
             bool idle = conn->wait.kind == Wait::Kind::None && conn->unitIndex >= conn->units.size() && conn->inputPos >= conn->input.size();
             if ((conn->closing || (conn->eof && idle)) && conn->output.empty())
                 done.push_back(id);
         }
+        m_queuedOutputBytes = queued;
         for (auto id : done)
             closeConnection(id, "closed");
+        m_connectionCount = m_connections.size();
     }
 }
 
@@ -284,6 +297,7 @@ void ServerCore::acceptClients()
         conn->fd = fd;
         conn->id = m_nextId++;
         conn->peer = peerName(addr);
+        conn->lastProgressS = m_engine->nowS();
         conn->connectedS = m_engine->nowS();
         log("client " + std::to_string(conn->id) + " connected from " + conn->peer);
         m_connections.emplace(conn->id, std::move(conn));
@@ -316,10 +330,12 @@ void ServerCore::readClient(Connection &conn)
 
 void ServerCore::pump(Connection &conn)
 {
-    while (conn.wait.kind == Wait::Kind::None && !conn.closing) {
+    // The cap is checked before every unit, not after the message: a message of a thousand
+    // fetches (or a pipeline of them) cannot queue more than the cap and one answer.
+    while (conn.wait.kind == Wait::Kind::None && !conn.closing && conn.outputBytes < kOutputHighWater) {
         if (conn.unitIndex < conn.units.size()) {
             protocol::ProgramUnit unit = std::move(conn.units[conn.unitIndex++]);
-            m_handler->execute(conn, unit);
+            m_handler->execute(conn, std::move(unit));
             continue;
         }
         if (conn.inputPos >= conn.input.size())
@@ -336,6 +352,8 @@ void ServerCore::pump(Connection &conn)
         if (msg.overrun)
             conn.errors.push(protocol::code::InputBufferOverrun,
                              "Input buffer overrun; program message longer than 64 KiB (4 MiB for SIMulation:SCENe) discarded");
+        else if (msg.text.size() > protocol::MessageFramer::kMaxMessage)
+            parseOffThread(conn, std::move(msg.text));
         else
             conn.units = protocol::parseMessage(msg.text);
     }
@@ -343,12 +361,33 @@ void ServerCore::pump(Connection &conn)
         conn.input.erase(0, conn.inputPos);
         conn.inputPos = 0;
     }
+    noteOutput(conn);
     if (conn.outputBytes > m_options.clientQueueBytes) {
         log("client " + std::to_string(conn.id) + " dropped: " + std::to_string(conn.outputBytes) + " bytes of answers unread");
         conn.output.clear();
         conn.outputBytes = 0;
         conn.closing = true;
     }
+}
+
+// Only a SIMulation:SCENe message can be longer than 64 KiB. Parsing one copies its megabytes,
+// which on fresh pages takes tens of ms: the task worker parses (and frees) it while the
+// connection waits for its units.
+void ServerCore::parseOffThread(Connection &conn, std::string message)
+{
+    auto text = std::make_shared<std::string>(std::move(message));
+    auto units = std::make_shared<std::vector<protocol::ProgramUnit>>();
+    conn.wait = {};
+    conn.wait.kind = Wait::Kind::Task;
+    conn.wait.header = "program message";
+    conn.wait.deadlineS = std::numeric_limits<double>::infinity();
+    conn.wait.parsed = units;
+    conn.wait.task = m_tasks->submit([text, units] {
+        *units = protocol::parseMessage(*text);
+        text->clear();
+        text->shrink_to_fit();
+        return protocol::ScpiError{};
+    });
 }
 
 void ServerCore::flush(Connection &conn)
@@ -373,6 +412,8 @@ void ServerCore::flush(Connection &conn)
         }
         auto sent = static_cast<std::size_t>(n);
         conn.outputBytes -= sent;
+        if (sent > 0)
+            conn.lastProgressS = m_engine->nowS();
         while (sent > 0) {
             std::size_t left = conn.output.front()->size() - conn.outputOffset;
             if (sent >= left) {
@@ -426,6 +467,44 @@ void ServerCore::closeUnauthenticated()
     std::string why = "closed: not authenticated within " + protocol::formatNumber(m_options.authTimeoutS) + " s";
     for (auto id : late)
         closeConnection(id, why.c_str());
+}
+
+void ServerCore::noteOutput(const Connection &conn)
+{
+    if (conn.outputBytes > m_peakOutputBytes.load(std::memory_order_relaxed))
+        m_peakOutputBytes = conn.outputBytes;
+}
+
+// A client that reads nothing while its answers wait is dropped after a while: it cannot make
+// the server hold more than the cap, but it must not keep its slot for ever either.
+void ServerCore::dropStalled(Connection &conn, double nowS)
+{
+    if (conn.output.empty() || conn.closing) {
+        conn.lastProgressS = nowS;
+        return;
+    }
+    if (nowS - conn.lastProgressS < m_options.stalledClientTimeoutS)
+        return;
+    log("client " + std::to_string(conn.id) + " dropped: read nothing of " + std::to_string(conn.outputBytes) + " bytes of answers in " +
+        protocol::formatNumber(m_options.stalledClientTimeoutS) + " s");
+    conn.output.clear();
+    conn.outputBytes = 0;
+    conn.outputOffset = 0;
+    conn.closing = true;
+}
+
+ServerStats ServerCore::stats() const
+{
+    ServerStats s;
+    s.outputCapBytes = kOutputHighWater;
+    s.peakOutputBytes = m_peakOutputBytes;
+    s.queuedOutputBytes = m_queuedOutputBytes;
+    s.connections = m_connectionCount;
+    if (m_engine) {
+        s.ringFrames = m_engine->ring().size();
+        s.ringBytes = m_engine->ring().bytes();
+    }
+    return s;
 }
 
 void ServerCore::closeConnection(std::uint64_t id, const char *why)

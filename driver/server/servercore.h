@@ -9,6 +9,7 @@
 #include "commandhandler.h"
 #include "connection.h"
 #include "radarserver.h"
+#include "taskworker.h"
 
 #include <atomic>
 #include <map>
@@ -26,9 +27,11 @@ public:
     uint16_t port() const { return m_port; }
     std::string host() const { return m_host; }
     bool running() const { return m_running; }
+    ServerStats stats() const;
 
     static constexpr std::size_t kInputHighWater = 1u << 20;  // stop reading a client with this much unparsed
-    static constexpr std::size_t kOutputHighWater = 1u << 20; // ... or this much unsent
+    // ... or this much unsent; no further unit of it runs either, until its client read them
+    static constexpr std::size_t kOutputHighWater = 1u << 20;
 
 private:
     bool openListener(std::string &error);
@@ -37,9 +40,12 @@ private:
     void acceptClients();
     void readClient(Connection &conn);
     void pump(Connection &conn);
+    void parseOffThread(Connection &conn, std::string message);
     void flush(Connection &conn);
     void closeConnection(std::uint64_t id, const char *why);
     void resumeWaits();
+    void noteOutput(const Connection &conn);
+    void dropStalled(Connection &conn, double nowS);
     bool authPending(const Connection &conn) const;
     void closeUnauthenticated();
     int pollTimeoutMs() const;
@@ -50,6 +56,7 @@ private:
     std::unique_ptr<AcquisitionEngine> m_engine;
     ServerShared m_shared;
     std::unique_ptr<CommandHandler> m_handler;
+    std::unique_ptr<TaskWorker> m_tasks;
     std::map<std::uint64_t, std::unique_ptr<Connection>> m_connections;
     std::uint64_t m_nextId = 1;
     int m_listenFd = -1;
@@ -60,6 +67,9 @@ private:
     std::atomic<bool> m_stopRequested{false};
     std::atomic<bool> m_wakePending{false};
     std::thread m_thread;
+    std::atomic<std::size_t> m_peakOutputBytes{0};
+    std::atomic<std::size_t> m_queuedOutputBytes{0};
+    std::atomic<std::size_t> m_connectionCount{0};
 };
 
 } // namespace radar::server

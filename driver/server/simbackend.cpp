@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #ifdef RADAR_HAVE_SIM
@@ -35,20 +36,37 @@ sim::Scene builtinScene()
 } // namespace
 
 struct SimBackend::Impl {
-    explicit Impl(sim::Scene scene) : simulator(std::move(scene)) { resetSensor(); }
-    void resetSensor()
-    {
-        const auto &sensor = simulator.scene().sensor;
-        base = {};
-        base.x = sensor.position[0];
-        base.y = sensor.position[1];
-        base.z = sensor.position[2];
-        base.headingDeg = sensor.headingDeg;
-    }
-    sim::Simulator simulator;
-    sim::SensorState base;
+    std::unique_ptr<sim::Simulator> simulator;
     RadarConfig config;
     DerivedParams derived;
+};
+
+struct SimBackend::Controls {
+    std::string sceneName;
+    std::set<std::string> materials; // the scene's, for SIM:SAMP's check
+    bool hasTrajectory = false;
+    sim::SensorState base;           // position, heading and sample, before devices and drive
+    bool drive = false;
+    double driveStartS = 0;
+    std::unique_ptr<sim::Simulator> nextSimulator; // SIM:SCEN, not yet taken up
+    std::optional<std::uint64_t> nextSeed;          // SIM:SEED, not yet taken up
+
+    // A new scene: the sensor back at the scene's pose, no sample, no drive.
+    void adopt(const sim::Simulator &simulator)
+    {
+        sceneName = simulator.scene().name;
+        materials.clear();
+        for (const auto &[name, m] : simulator.scene().materials)
+            materials.insert(name);
+        hasTrajectory = simulator.hasTrajectory();
+        base = simulator.initialState();
+        drive = false;
+    }
+};
+
+// What one acquisition uses of the controls, copied under the short lock.
+struct SimBackend::AcquireState {
+    sim::SensorState base;
     bool drive = false;
     double driveStartS = 0;
 };
@@ -72,8 +90,14 @@ bool SimBackend::open(std::string &error)
         error = "scene " + error; // loadSceneFile names the file
         return false;
     }
+    auto impl = std::make_unique<Impl>();
+    impl->simulator = std::make_unique<sim::Simulator>(std::move(scene));
+    auto controls = std::make_unique<Controls>();
+    controls->adopt(*impl->simulator);
     std::lock_guard lock(m_mutex);
-    m_impl = std::make_unique<Impl>(std::move(scene));
+    std::lock_guard stateLock(m_stateMutex);
+    m_impl = std::move(impl);
+    m_controls = std::move(controls);
     return true;
 }
 
@@ -85,26 +109,52 @@ bool SimBackend::configure(const RadarConfig &config, const DerivedParams &deriv
     return true;
 }
 
+// Called with m_mutex held (acquisition thread): takes up a new scene or seed and copies the
+// controls. Only *m_impl and *m_controls change, which is why a const caller (drivenPose) may.
+SimBackend::AcquireState SimBackend::takeControls() const
+{
+    std::unique_ptr<sim::Simulator> replaced; // freed after the short lock is released
+    AcquireState state;
+    std::lock_guard lock(m_stateMutex);
+    Controls &c = *m_controls;
+    if (c.nextSimulator) {
+        replaced = std::move(m_impl->simulator);
+        m_impl->simulator = std::move(c.nextSimulator);
+    }
+    if (c.nextSeed) {
+        m_impl->simulator->setSeed(*c.nextSeed);
+        c.nextSeed.reset();
+    }
+    state.base = c.base;
+    state.drive = c.drive;
+    state.driveStartS = c.driveStartS;
+    return state;
+}
+
 bool SimBackend::acquire(AcquireContext &context, std::vector<std::int16_t> &codes, std::string &)
 {
     std::lock_guard lock(m_mutex);
-    sim::SensorState state = m_impl->base;
+    AcquireState controls = takeControls();
+    sim::SensorState state = controls.base;
     state.panDeg = context.panDeg;
     state.tiltDeg = context.tiltDeg;
     state.sweeperDeg = context.sweeperDeg;
     state.stageM = context.stageM;
-    if (m_impl->drive)
-        state = m_impl->simulator.trajectoryState(context.tS - m_impl->driveStartS, state);
-    m_impl->simulator.acquire(m_impl->config, m_impl->derived, context.tS, state, codes);
+    if (controls.drive)
+        state = m_impl->simulator->trajectoryState(context.tS - controls.driveStartS, state);
+    m_impl->simulator->acquire(m_impl->config, m_impl->derived, context.tS, state, codes);
     return true;
 }
 
 std::optional<Pose> SimBackend::drivenPose(double tS) const
 {
     std::lock_guard lock(m_mutex);
-    if (!m_impl || !m_impl->drive)
+    if (!m_impl)
         return std::nullopt;
-    sim::SensorState s = m_impl->simulator.trajectoryState(tS - m_impl->driveStartS, m_impl->base);
+    AcquireState controls = takeControls();
+    if (!controls.drive)
+        return std::nullopt;
+    sim::SensorState s = m_impl->simulator->trajectoryState(tS - controls.driveStartS, controls.base);
     Pose p;
     p.x = static_cast<float>(s.x);
     p.y = static_cast<float>(s.y);
@@ -113,85 +163,86 @@ std::optional<Pose> SimBackend::drivenPose(double tS) const
     return p;
 }
 
+// Runs on the server's task worker: parsing and building the echo model of a big scene take
+// neither the network thread's time nor the acquisition's lock. The next acquisition takes it up.
 bool SimBackend::setSceneText(const std::string &json, std::string &error)
 {
     sim::Scene scene;
     if (!sim::parseSceneText(json, scene, error))
         return false;
-    std::lock_guard lock(m_mutex);
-    m_impl->simulator.setScene(std::move(scene));
-    m_impl->resetSensor();
-    m_impl->drive = false;
+    auto next = std::make_unique<sim::Simulator>(std::move(scene));
+    std::unique_ptr<sim::Simulator> superseded; // freed after the short lock is released
+    std::lock_guard lock(m_stateMutex);
+    m_controls->adopt(*next);
+    m_controls->nextSeed.reset(); // the scene brings its own seed
+    superseded = std::move(m_controls->nextSimulator);
+    m_controls->nextSimulator = std::move(next);
     return true;
 }
 
 std::string SimBackend::sceneName() const
 {
-    std::lock_guard lock(m_mutex);
-    return m_impl->simulator.scene().name;
+    std::lock_guard lock(m_stateMutex);
+    return m_controls ? m_controls->sceneName : std::string();
 }
 
 void SimBackend::setSensor(double x, double y, double z, double headingDeg)
 {
-    std::lock_guard lock(m_mutex);
-    m_impl->base.x = x;
-    m_impl->base.y = y;
-    m_impl->base.z = z;
-    m_impl->base.headingDeg = headingDeg;
+    std::lock_guard lock(m_stateMutex);
+    m_controls->base.x = x;
+    m_controls->base.y = y;
+    m_controls->base.z = z;
+    m_controls->base.headingDeg = headingDeg;
 }
 
 bool SimBackend::setSample(const std::optional<std::string> &material, std::string &error)
 {
-    std::lock_guard lock(m_mutex);
-    if (material) {
-        const auto &known = m_impl->simulator.scene().materials;
-        if (!known.count(*material)) {
-            error = "unknown material \"" + *material + "\"; known:";
-            for (const auto &[name, m] : known)
-                error += " " + name;
-            error += ", or NONE";
-            return false;
-        }
+    std::lock_guard lock(m_stateMutex);
+    if (material && !m_controls->materials.count(*material)) {
+        error = "unknown material \"" + *material + "\"; known:";
+        for (const auto &name : m_controls->materials)
+            error += " " + name;
+        error += ", or NONE";
+        return false;
     }
-    m_impl->base.sampleMaterial = material;
+    m_controls->base.sampleMaterial = material;
     return true;
 }
 
 bool SimBackend::setDrive(bool on, double nowS, std::string &error)
 {
-    std::lock_guard lock(m_mutex);
-    if (on && !m_impl->simulator.hasTrajectory()) {
-        error = "scene \"" + m_impl->simulator.scene().name + "\" has no trajectory to drive";
+    std::lock_guard lock(m_stateMutex);
+    if (on && !m_controls->hasTrajectory) {
+        error = "scene \"" + m_controls->sceneName + "\" has no trajectory to drive";
         return false;
     }
-    if (on && !m_impl->drive)
-        m_impl->driveStartS = nowS;
-    m_impl->drive = on;
+    if (on && !m_controls->drive)
+        m_controls->driveStartS = nowS;
+    m_controls->drive = on;
     return true;
 }
 
 bool SimBackend::drive() const
 {
-    std::lock_guard lock(m_mutex);
-    return m_impl->drive;
+    std::lock_guard lock(m_stateMutex);
+    return m_controls->drive;
 }
 
 void SimBackend::setSeed(std::uint64_t seed)
 {
-    std::lock_guard lock(m_mutex);
-    m_impl->simulator.setSeed(seed);
+    std::lock_guard lock(m_stateMutex);
+    m_controls->nextSeed = seed;
 }
 
 #else // the simulator library is not built: closed-form tones for the scene's reflectors
 
 struct SimBackend::Impl {
-    std::string name = "built-in";
     std::vector<ToneTarget> sceneTargets{{4.0, 400.0}, {8.0, 250.0}};
     std::optional<std::string> sample;
     ToneGenerator tones;
     RadarConfig config;
     DerivedParams derived;
-    void update()
+    void update() // under m_mutex: the tones take no time, the acquisition never waits long
     {
         auto t = sceneTargets;
         if (sample)
@@ -200,8 +251,13 @@ struct SimBackend::Impl {
     }
 };
 
+struct SimBackend::Controls {
+    std::string sceneName = "built-in";
+};
+
 SimBackend::SimBackend(std::string scenePath, std::string defaultScenePath)
-    : m_scenePath(std::move(scenePath)), m_defaultScenePath(std::move(defaultScenePath)), m_impl(std::make_unique<Impl>())
+    : m_scenePath(std::move(scenePath)), m_defaultScenePath(std::move(defaultScenePath)), m_impl(std::make_unique<Impl>()),
+      m_controls(std::make_unique<Controls>())
 {
 }
 
@@ -268,17 +324,21 @@ bool SimBackend::setSceneText(const std::string &json, std::string &error)
                 targets.push_back({std::hypot(r["position"][0].get<double>(), r["position"][1].get<double>()), 400.0});
         }
     }
-    std::lock_guard lock(m_mutex);
-    m_impl->name = j["name"].get<std::string>();
-    m_impl->sceneTargets = targets;
-    m_impl->update();
+    std::string name = j["name"].get<std::string>();
+    {
+        std::lock_guard lock(m_mutex);
+        m_impl->sceneTargets = targets;
+        m_impl->update();
+    }
+    std::lock_guard lock(m_stateMutex);
+    m_controls->sceneName = std::move(name);
     return true;
 }
 
 std::string SimBackend::sceneName() const
 {
-    std::lock_guard lock(m_mutex);
-    return m_impl->name;
+    std::lock_guard lock(m_stateMutex);
+    return m_controls->sceneName;
 }
 
 void SimBackend::setSensor(double, double, double, double) {}

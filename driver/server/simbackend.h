@@ -2,6 +2,12 @@
 // Backend "sim": the physical simulator (core/sim) with simulated pan-tilt unit, sweeper and
 // linear stage, and the SIMulation:* commands. When the simulator library is not part of the
 // build, it falls back to closed-form tones for the scene's reflectors.
+//
+// Two locks, so that the network thread never waits for an acquisition (which a big scene can
+// make slow): m_mutex is the acquisition's, held while the simulator runs; m_stateMutex guards
+// the small Controls the SIMulation:* commands set and read (scene name, sensor, sample, drive,
+// a new scene or seed waiting to be taken up). acquire() takes what waits at its start, so every
+// acquisition sees one consistent state.
 
 #include "backend.h"
 
@@ -35,12 +41,18 @@ public:
     void setSeed(std::uint64_t seed) override;
 
     struct Impl;
+    struct Controls;
 
 private:
+    struct AcquireState;
+    AcquireState takeControls() const;
+
     std::string m_scenePath;
     std::string m_defaultScenePath;
-    mutable std::mutex m_mutex;
+    mutable std::mutex m_mutex;      // the acquisition: guards m_impl
     std::unique_ptr<Impl> m_impl;
+    mutable std::mutex m_stateMutex; // the commands: guards m_controls, never held for long
+    std::unique_ptr<Controls> m_controls;
 };
 
 } // namespace radar::server

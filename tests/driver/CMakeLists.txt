@@ -1,7 +1,7 @@
 # The driver's tests: protocol unit tests, server integration tests on loopback, fake-SPI
 # register tests, and (GUI builds) the Qt client against a real server.
 radar_add_test_suite(driver_tests
-  SOURCES configcommandtests.cpp protocoltests.cpp servertests.cpp devicetests.cpp stresstests.cpp spidevtests.cpp programtests.cpp testserver.cpp
+  SOURCES configcommandtests.cpp protocoltests.cpp servertests.cpp devicetests.cpp stresstests.cpp serverloadtests.cpp spidevtests.cpp programtests.cpp testserver.cpp
     answerreadertests.cpp syncclientanswertests.cpp fakeanswerserver.cpp
     framertimingtests.cpp numbertests.cpp accesstests.cpp
   LIBS radar_driver radar_syncclient radar_protocol radar_core nlohmann_json::nlohmann_json Threads::Threads)
