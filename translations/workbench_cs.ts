@@ -107,10 +107,6 @@
         <translation>%1:%2 není radarový server Lambda (*IDN? odpověděl „%3“)</translation>
     </message>
     <message>
-        <source>authentication failed: %1</source>
-        <translation>ověření selhalo: %1</translation>
-    </message>
-    <message>
         <source>connected to %1</source>
         <translation>připojeno k %1</translation>
     </message>
@@ -127,12 +123,28 @@
         <translation>server ukončil spojení</translation>
     </message>
     <message>
-        <source>malformed block from the server</source>
-        <translation>poškozený blok od serveru</translation>
-    </message>
-    <message>
         <source>unexpected answer &quot;%1&quot;</source>
         <translation>neočekávaná odpověď „%1“</translation>
+    </message>
+    <message>
+        <source>the server refused the token: %1</source>
+        <translation>server odmítl token: %1</translation>
+    </message>
+    <message>
+        <source>the server needs a token</source>
+        <translation>server vyžaduje token</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>connection dropped: %1</source>
+        <translation>spojení ukončeno: %1</translation>
+    </message>
+    <message>
+        <source>connection dropped: the server sent more than %1 bytes nobody asked for</source>
+        <translation>spojení ukončeno: server poslal víc než %1 bajtů, o které nikdo nežádal</translation>
     </message>
 </context>
 <context>
@@ -1478,6 +1490,27 @@
     <message>
         <source>not recording</source>
         <translation>nenahrává se</translation>
+    </message>
+</context>
+<context>
+    <name>radar::workbench::TokenPrompt</name>
+    <message>
+        <source>Server token</source>
+        <translation>Token serveru</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Připojit</translation>
+    </message>
+    <message>
+        <source>the token is empty</source>
+        <translation>token je prázdný</translation>
+    </message>
+    <message>
+        <source>The radar server %1:%2 asks for a token (%3).
+Enter the first line of its token file:</source>
+        <translation>Radarový server %1:%2 žádá token (%3).
+Zadejte první řádek jeho souboru s tokenem:</translation>
     </message>
 </context>
 </TS>

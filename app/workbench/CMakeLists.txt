@@ -15,6 +15,7 @@ add_library(radar_workbench_lib STATIC
   replaycontroller.cpp
   session.cpp
   statusindicators.cpp
+  tokenprompt.cpp
 )
 target_include_directories(radar_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radar_workbench_lib

@@ -4,6 +4,7 @@
 #include "replaycontroller.h"
 #include "session.h"
 #include "statusindicators.h"
+#include "tokenprompt.h"
 
 #include "connectionpanel.h"
 #include "devicespanel.h"
@@ -128,6 +129,7 @@ void MainWindow::buildDocks()
 void MainWindow::wireSession()
 {
     Session *s = m_session;
+    m_tokenPrompt = new TokenPrompt(s, this);
     connect(m_parameters, &widgets::ParameterPanel::applyRequested, s, &Session::apply);
     connect(s, &Session::applyFinished, m_parameters, &widgets::ParameterPanel::setServerAnswer);
     connect(s, &Session::serverConfigChanged, this, [this](const RadarConfig &c, quint32 id, const DerivedParams &) {

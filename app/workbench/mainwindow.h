@@ -23,6 +23,7 @@ namespace radar::workbench {
 
 class Session;
 class StatusIndicators;
+class TokenPrompt;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -35,6 +36,7 @@ public:
     widgets::WaterfallView *waterfallView() const { return m_waterfall; }
     widgets::IfPlot *ifPlot() const { return m_ifPlot; }
     StatusIndicators *status() const { return m_status; }
+    TokenPrompt *tokenPrompt() const { return m_tokenPrompt; }
     QString bannerText() const;
 
     // Repaints per second of each plot are counted; the sum is the "paint" count.
@@ -74,6 +76,7 @@ private:
     widgets::DevicesPanel *m_devices = nullptr;
     widgets::RecordingPanel *m_recordingPanel = nullptr;
     StatusIndicators *m_status = nullptr;
+    TokenPrompt *m_tokenPrompt = nullptr;
     QMenu *m_viewMenu = nullptr;
     QTimer m_display;
     QTimer m_statusTimer;

@@ -5,6 +5,7 @@
 #include "radar/version.h"
 
 #include <QCommandLineParser>
+#include <QFile>
 #include <QFileInfo>
 
 namespace radar::workbench {
@@ -21,6 +22,35 @@ bool parseSeconds(const QString &text, const char *option, double &out, QString 
     out = v;
     return true;
 }
+
+// The server's rule: the token is the file's first line without surrounding white space.
+bool readTokenFile(const QString &path, QString &token, QString &message)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        message = QStringLiteral("--token-file: cannot read \"%1\" (%2)").arg(path, f.errorString());
+        return false;
+    }
+    token = QString::fromUtf8(f.readLine()).trimmed();
+    if (token.isEmpty()) {
+        message = QStringLiteral("--token-file: the first line of \"%1\" is empty; it must hold the token").arg(path);
+        return false;
+    }
+    return true;
+}
+
+// A token on the command line is visible to every user through ps: refuse it outright.
+bool hasTokenArgument(const QStringList &args)
+{
+    for (qsizetype i = 1; i < args.size(); ++i) {
+        const QString &a = args[i];
+        if (a == QLatin1String("--"))
+            return false;
+        if (a == QLatin1String("--token") || a == QLatin1String("-token") || a.startsWith(QLatin1String("--token=")))
+            return true;
+    }
+    return false;
+}
 } // namespace
 
 ParseResult parseOptions(const QStringList &args, Options &out, QString &message)
@@ -33,14 +63,19 @@ ParseResult parseOptions(const QStringList &args, Options &out, QString &message
     const QCommandLineOption connect(QStringLiteral("connect"), QStringLiteral("Connect to a radar server."), QStringLiteral("HOST:PORT"));
     const QCommandLineOption sim(QStringLiteral("sim"), QStringLiteral("Built-in simulator with this scene."), QStringLiteral("SCENE.json"));
     const QCommandLineOption replay(QStringLiteral("replay"), QStringLiteral("Open a recording instead of a live source."), QStringLiteral("FILE"));
-    const QCommandLineOption token(QStringLiteral("token"), QStringLiteral("Token for a server started with --token-file."), QStringLiteral("TOKEN"));
+    const QCommandLineOption tokenFile(QStringLiteral("token-file"), QStringLiteral("Read the token for a server started with --token-file from the first line of FILE (without it the workbench asks when the server wants one)."), QStringLiteral("FILE"));
     const QCommandLineOption lang(QStringLiteral("lang"), QStringLiteral("User-interface language: en or cs."), QStringLiteral("CODE"));
     const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save a screenshot of the main window (with --quit-after)."), QStringLiteral("FILE.png"));
     const QCommandLineOption quit(QStringLiteral("quit-after"), QStringLiteral("Quit after this many seconds."), QStringLiteral("SECONDS"));
     const QCommandLineOption bench(QStringLiteral("benchmark"), QStringLiteral("Measure paint rate, ingest rate and CPU use with the simulator as fast as it can for this many seconds, print them and quit."), QStringLiteral("SECONDS"));
     const QCommandLineOption fast(QStringLiteral("fast"), QStringLiteral("Run the built-in simulator as fast as it can instead of the module's pace."));
-    for (const auto &o : {help, version, connect, sim, replay, token, lang, shot, quit, bench, fast})
+    for (const auto &o : {help, version, connect, sim, replay, tokenFile, lang, shot, quit, bench, fast})
         p.addOption(o);
+    if (hasTokenArgument(args)) {
+        message = QStringLiteral("--token is not accepted: a token on the command line is visible to every user (ps); "
+                                 "put it in a file readable only by you and give --token-file FILE");
+        return ParseResult::Error;
+    }
     // Qt's own options (-platform, -style) are taken by QApplication before we get here.
     if (!p.parse(args)) {
         QString text = p.errorText();
@@ -89,7 +124,11 @@ ParseResult parseOptions(const QStringList &args, Options &out, QString &message
         }
         out.source = Options::Source::Replay;
     }
-    out.token = p.value(token);
+    if (p.isSet(tokenFile)) {
+        out.tokenFile = p.value(tokenFile);
+        if (!readTokenFile(out.tokenFile, out.token, message))
+            return ParseResult::Error;
+    }
     if (p.isSet(lang)) {
         out.language = p.value(lang).toLower();
         if (out.language != QLatin1String("en") && out.language != QLatin1String("cs")) {

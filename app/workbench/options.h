@@ -14,7 +14,8 @@ struct Options {
     quint16 port = 5025;
     QString scenePath;        // --sim
     QString replayPath;       // --replay
-    QString token;            // --token
+    QString tokenFile;        // --token-file
+    QString token;            // the first line of --token-file; empty: ask when the server wants one
     QString language;         // --lang; empty = setting, then the system locale
     QString screenshotPath;   // --screenshot
     double quitAfterS = -1;   // --quit-after

@@ -39,6 +39,7 @@ Session::Session(QObject *parent)
     connect(&m_client, &client::RadarClient::configReceived, this, &Session::onConfig);
     connect(&m_client, &client::RadarClient::commandFailed, this, &Session::onFailed);
     connect(&m_client, &client::RadarClient::framesArrived, this, &Session::onFrames);
+    connect(&m_client, &client::RadarClient::tokenNeeded, this, &Session::tokenRequested);
     connect(&m_connection, &widgets::ConnectionModel::connectRequested, this,
             [this](const QString &host, quint16 port, const QString &token) {
                 using S = client::RadarClient::State;
@@ -205,6 +206,11 @@ void Session::apply(const RadarConfig &config)
     // What the server cannot hold, the workbench's processing does.
     m_data.setLocalProcessing(widgets::LiveData::localPart(config));
     m_client.applyConfig(config);
+}
+
+void Session::provideToken(const QString &token)
+{
+    m_connection.connectTo(m_connection.host(), m_connection.port(), token);
 }
 
 void Session::sendDeviceCommand(const QString &scpi)

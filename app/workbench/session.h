@@ -46,6 +46,8 @@ public:
 
     void apply(const RadarConfig &config);
     void sendDeviceCommand(const QString &scpi);
+    // Connects again to the same server with this token (after tokenRequested).
+    void provideToken(const QString &token);
 
     // The newest configuration the server reported.
     const std::optional<RadarConfig> &serverConfig() const { return m_serverConfig; }
@@ -57,6 +59,8 @@ signals:
     void serverConfigChanged(const RadarConfig &config, quint32 configId, const DerivedParams &derived);
     void applyFinished(bool ok, const QString &message);
     void deviceCommandFinished(bool ok, const QString &message);
+    // The server wants a token (none was given) or refused the one given; `reason` says which.
+    void tokenRequested(const QString &reason);
     void message(const QString &text);
 
 private:

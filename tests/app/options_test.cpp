@@ -67,3 +67,46 @@ TEST(Options, HelpAndVersionAreNotErrors)
     EXPECT_EQ(parse({"--version"}, o, m), ParseResult::Version);
     EXPECT_TRUE(m.startsWith("radar-workbench "));
 }
+
+TEST(Options, TokenFileGivesItsFirstLineWithoutSurroundingWhiteSpace)
+{
+    QTemporaryFile f;
+    ASSERT_TRUE(f.open());
+    f.write("  tok-123 \t\r\nsecond line\n");
+    f.flush();
+    Options o;
+    QString m;
+    ASSERT_EQ(parse({"--connect", "127.0.0.1:5025", "--token-file", f.fileName()}, o, m), ParseResult::Run) << m.toStdString();
+    EXPECT_EQ(o.token, "tok-123");
+    EXPECT_EQ(o.tokenFile, f.fileName());
+    EXPECT_EQ(parse({"--help"}, o, m), ParseResult::Help);
+    EXPECT_TRUE(m.contains("--token-file"));
+    EXPECT_FALSE(m.contains("--token ")) << "no token on the command line";
+}
+
+TEST(Options, AMissingOrEmptyTokenFileIsAUsageError)
+{
+    Options o;
+    QString m;
+    EXPECT_EQ(parse({"--token-file", "/nonexistent/token"}, o, m), ParseResult::Error);
+    EXPECT_TRUE(m.contains("--token-file") && m.contains("/nonexistent/token")) << m.toStdString();
+    QTemporaryFile blank;
+    ASSERT_TRUE(blank.open());
+    blank.write(" \t\n");
+    blank.flush();
+    EXPECT_EQ(parse({"--token-file", blank.fileName()}, o, m), ParseResult::Error);
+    EXPECT_TRUE(m.contains("empty")) << m.toStdString();
+    EXPECT_EQ(parse({"--token-file", "/tmp"}, o, m), ParseResult::Error) << "a folder is not a token file";
+}
+
+TEST(Options, ATokenOnTheCommandLineIsRefusedPointingToTokenFile)
+{
+    for (const QStringList &args : {QStringList{"--token", "secret"}, QStringList{"--token=secret"},
+                                    QStringList{"--connect", "127.0.0.1:5025", "--token", "secret"}}) {
+        Options o;
+        QString m;
+        EXPECT_EQ(parse(args, o, m), ParseResult::Error) << args.join(' ').toStdString();
+        EXPECT_TRUE(m.contains("--token-file")) << m.toStdString();
+        EXPECT_TRUE(o.token.isEmpty());
+    }
+}
