@@ -7,6 +7,7 @@
 #include "waterfallview.h"
 
 #include <QCoreApplication>
+#include <QString>
 
 #include <cstdio>
 #include <ctime>
@@ -95,13 +96,17 @@ void Benchmark::finish()
     const Sample end = sample();
     const double t = end.wallS - m_start.wallS;
     const auto *data = m_session->data();
-    std::printf("benchmark seconds=%.1f bins=%zu history=%d\n", t, data->spectrumDb().size(), data->waterfall().history());
-    std::printf("paint_fps profile=%.1f waterfall=%.1f if=%.1f\n", (end.profilePaints - m_start.profilePaints) / t,
-                (end.waterfallPaints - m_start.waterfallPaints) / t, (end.ifPaints - m_start.ifPaints) / t);
-    std::printf("ingest_fps=%.1f dropped=%llu\n", (end.frames - m_start.frames) / t,
-                static_cast<unsigned long long>(data->framesMissed()));
-    std::printf("cpu gui_thread=%.0f%% process=%.0f%% (process includes the embedded simulator server)\n",
-                100.0 * (end.threadCpuS - m_start.threadCpuS) / t, 100.0 * (end.processCpuS - m_start.processCpuS) / t);
+    // Scripts read these lines: QString::asprintf prints with the C locale's '.', where
+    // printf would follow the user's locale (a Czech session prints "3,5").
+    const QString report =
+        QString::asprintf("benchmark seconds=%.1f bins=%zu history=%d\n", t, data->spectrumDb().size(), data->waterfall().history()) +
+        QString::asprintf("paint_fps profile=%.1f waterfall=%.1f if=%.1f\n", (end.profilePaints - m_start.profilePaints) / t,
+                          (end.waterfallPaints - m_start.waterfallPaints) / t, (end.ifPaints - m_start.ifPaints) / t) +
+        QString::asprintf("ingest_fps=%.1f dropped=%llu\n", (end.frames - m_start.frames) / t,
+                          static_cast<unsigned long long>(data->framesMissed())) +
+        QString::asprintf("cpu gui_thread=%.0f%% process=%.0f%% (process includes the embedded simulator server)\n",
+                          100.0 * (end.threadCpuS - m_start.threadCpuS) / t, 100.0 * (end.processCpuS - m_start.processCpuS) / t);
+    std::fputs(report.toUtf8().constData(), stdout);
     std::fflush(stdout);
     QCoreApplication::exit(0);
 }

@@ -7,6 +7,8 @@ if(TARGET radar_workbench_lib)
       mainwindow_test.cpp
       options_test.cpp
       recordreplay_test.cpp
+      tokenprompt_test.cpp
+      locale_test.cpp
     LIBS radar_workbench_lib Qt6::Test)
   # The command-line tests run the program itself.
   add_dependencies(app_tests radar-workbench)

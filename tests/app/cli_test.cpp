@@ -1,6 +1,8 @@
 // The program's exit codes and messages (docs/cli.md), run as a user would.
 #include <QImage>
+#include <QLocale>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -50,6 +52,31 @@ TEST(Cli, BadUsageExitsTwoWithOneSentence)
     EXPECT_EQ(r.code, 2);
     EXPECT_TRUE(r.err.startsWith("radar-workbench: --lang \"klingon\""));
     EXPECT_EQ(r.err.count('\n'), 1);
+}
+
+TEST(Cli, ATokenArgumentOrABadTokenFileExitsTwo)
+{
+    const ProgramRun token = run({"--connect", "127.0.0.1:5025", "--token", "secret"});
+    EXPECT_EQ(token.code, 2);
+    EXPECT_TRUE(token.err.contains("--token-file")) << token.err.toStdString();
+    const ProgramRun missing = run({"--token-file", "/nonexistent/token"});
+    EXPECT_EQ(missing.code, 2);
+    EXPECT_TRUE(missing.err.startsWith("radar-workbench: --token-file")) << missing.err.toStdString();
+}
+
+TEST(Cli, BenchmarkFiguresUseAPointInACzechSession)
+{
+    // Scripts read these lines; a Czech session must not turn 58.3 into 58,3.
+    const ProgramRun r = run({"--benchmark", "1"}, {"LANG=cs_CZ.UTF-8", "LC_ALL=cs_CZ.UTF-8"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QRegularExpression figure("seconds=(\\S+) .*ingest_fps=(\\S+) ", QRegularExpression::DotMatchesEverythingOption);
+    const auto m = figure.match(r.out);
+    ASSERT_TRUE(m.hasMatch()) << r.out.toStdString();
+    for (int i = 1; i <= 2; ++i) {
+        bool ok = false;
+        QLocale::c().toDouble(m.captured(i), &ok);
+        EXPECT_TRUE(ok) << "not a C-locale number: " << m.captured(i).toStdString();
+    }
 }
 
 TEST(Cli, NoDisplayIsSaidInWords)
