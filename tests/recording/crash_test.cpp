@@ -67,14 +67,20 @@ std::uint64_t readCounters(int fd, std::uint64_t enough)
 }
 
 // Child: records frames 0, 1, 2... forever, reporting framesCommitted() after each change.
-[[noreturn]] void recordForever(const std::string &path, int fd, bool explicitCommits)
+// With explicit commits, only the announced commits happen (the interval is the longest the
+// API allows), and after each one the child waits for the parent's go-ahead on ackFd: the
+// parent's kill then lands inside that commit or just after it, never after a later commit,
+// however slow a loaded machine makes the parent.
+[[noreturn]] void recordForever(const std::string &path, int fd, bool explicitCommits, int ackFd)
 {
     RecorderOptions options;
     options.commitInterval = std::chrono::milliseconds(5);
     options.commitFrames = 37;
     options.backgroundCommit = !explicitCommits;
-    if (explicitCommits)
+    if (explicitCommits) {
         options.commitFrames = 1u << 30;
+        options.commitInterval = std::chrono::milliseconds(1000);
+    }
     Recorder rec;
     if (!startRecording(rec, path, options))
         ::_exit(3);
@@ -88,6 +94,9 @@ std::uint64_t readCounters(int fd, std::uint64_t enough)
             writeAll(fd, &announce, sizeof announce);
             if (!rec.commit())
                 ::_exit(5);
+            char go = 0;
+            if (::read(ackFd, &go, 1) != 1)
+                ::_exit(6);
         }
         const std::uint64_t committed = rec.framesCommitted();
         if (committed != reported) {
@@ -97,18 +106,29 @@ std::uint64_t readCounters(int fd, std::uint64_t enough)
     }
 }
 
-pid_t spawnRecorder(const std::string &path, int &readFd, bool explicitCommits)
+pid_t spawnRecorder(const std::string &path, int &readFd, bool explicitCommits, int *ackFd = nullptr)
 {
-    int fds[2];
+    int fds[2], acks[2];
     if (::pipe(fds) != 0)
         return -1;
+    if (::pipe(acks) != 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        return -1;
+    }
     const pid_t pid = ::fork();
     if (pid == 0) {
         ::close(fds[0]);
-        recordForever(path, fds[1], explicitCommits);
+        ::close(acks[1]);
+        recordForever(path, fds[1], explicitCommits, acks[0]);
     }
     ::close(fds[1]);
+    ::close(acks[0]);
     readFd = fds[0];
+    if (ackFd)
+        *ackFd = acks[1];
+    else
+        ::close(acks[1]);
     return pid;
 }
 
@@ -155,8 +175,8 @@ TEST(RecordingCrash, KillDuringCommitIsAllOrNothing)
     ScratchDir dir;
     for (int round = 0; round < 5; ++round) {
         const std::string path = dir.file("commit" + std::to_string(round) + ".radrec");
-        int fd = -1;
-        const pid_t pid = spawnRecorder(path, fd, true);
+        int fd = -1, ack = -1;
+        const pid_t pid = spawnRecorder(path, fd, true, &ack);
         ASSERT_GT(pid, 0);
         std::uint64_t value = 0, announced = 0, committed = 0;
         const int commitsBeforeKill = 2 + round;
@@ -166,6 +186,8 @@ TEST(RecordingCrash, KillDuringCommitIsAllOrNothing)
                 announced = value & ~(1ULL << 63);
                 if (++announcements == commitsBeforeKill)
                     break;
+                const char go = 1;
+                writeAll(ack, &go, 1);
             } else {
                 committed = value;
             }
@@ -173,6 +195,7 @@ TEST(RecordingCrash, KillDuringCommitIsAllOrNothing)
         ASSERT_EQ(announcements, commitsBeforeKill);
         killAndReap(pid);
         ::close(fd);
+        ::close(ack);
         RecordingReader reader;
         std::string error;
         ASSERT_TRUE(reader.open(path, error)) << error;
