@@ -176,6 +176,8 @@ bool MessageFramer::next(std::string_view data, std::size_t &used, FramedMessage
             beginDiscard();
         else if (m_state == State::BlockData && m_message.size() + m_blockLeft > limit())
             beginDiscard(); // the block declares more than the limit: no need to hold it first
+        else if (m_state == State::BlockData && m_message.capacity() < m_message.size() + m_blockLeft)
+            m_message.reserve(m_message.size() + m_blockLeft + 1); // growing by doubling copies megabytes at once
     }
     return false;
 }

@@ -2,6 +2,9 @@
 
 #include <exception>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 namespace radar::server {
 
 TaskWorker::TaskWorker(std::function<void()> onDone) : m_onDone(std::move(onDone))
@@ -39,6 +42,9 @@ void TaskWorker::stop()
 
 void TaskWorker::run()
 {
+    // Below the network thread: on a 2-core machine a scene being parsed must not take the CPU
+    // the network thread needs to answer the other clients. (Raising one's nice needs no rights.)
+    [[maybe_unused]] int rc = setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), 10);
     while (true) {
         Item item;
         {
