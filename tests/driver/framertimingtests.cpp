@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <iostream>
 #include <string>
 
 using namespace radar::protocol;
@@ -114,6 +115,7 @@ TEST(FramerTiming, LinearInChunks)
 {
     for (const Shape &s : shapes()) {
         double r = costRatio(s, kSmall, kLarge, 64 * 1024);
+        std::cout << "[ ratio    ] " << s.name << ", 64 KiB chunks: " << r << "\n";
         EXPECT_LT(r, kMaxRatio) << s.name << ": per-byte cost of 4 MiB is " << r << " times that of 512 KiB";
     }
 }
@@ -122,6 +124,7 @@ TEST(FramerTiming, LinearByteByByte)
 {
     for (const Shape &s : shapes()) {
         double r = costRatio(s, kSmall, kLarge, 1);
+        std::cout << "[ ratio    ] " << s.name << ", byte by byte: " << r << "\n";
         EXPECT_LT(r, kMaxRatio) << s.name << ": per-byte cost of 4 MiB is " << r << " times that of 512 KiB";
     }
 }
@@ -155,7 +158,7 @@ double parseRatio(const std::function<std::string(std::size_t)> &make)
     int times = static_cast<int>(b.size() / a.size());
     double ta = best([&] { return parseSeconds(a, times * 8); });
     double tb = best([&] { return parseSeconds(b, 8); });
-    return (tb / double(b.size())) / (ta / double(a.size()));
+    return (tb / (double(b.size()) * 8)) / (ta / (double(a.size()) * times * 8));
 }
 
 std::string repeatTo(std::size_t n, const std::string &first, const std::string &unit)
@@ -184,6 +187,7 @@ TEST(ParserTiming, LinearOnMessagesUpTo64KiB)
     };
     for (const Case &c : cases) {
         double r = parseRatio(c.make);
+        std::cout << "[ ratio    ] " << c.name << ": " << r << "\n";
         EXPECT_LT(r, kMaxRatio) << c.name << ": per-byte cost of 64 KiB is " << r << " times that of 8 KiB";
     }
 }
