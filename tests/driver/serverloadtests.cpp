@@ -4,6 +4,7 @@
 #include "testserver.h"
 
 #include "framecodec.h"
+#include "framering.h"
 
 #include <gtest/gtest.h>
 
@@ -388,4 +389,30 @@ TEST(ServerLoad, RingIsBoundedInBytesAndKeepsTheNewest)
     EXPECT_GE(st.ringBytes + 2 * entryBytes, o.ringBytes) << "the budget is used, not a count far below it";
     Frame oldest = frame(c, "FETC:IF? 0");
     EXPECT_EQ(oldest.seq, newest.seq - st.ringFrames + 1) << "what is held is the newest, without a hole";
+}
+
+// The ring's eviction itself: oldest first until the bytes fit, never the newest.
+TEST(ServerLoad, RingEvictsOldestFirstAndAlwaysKeepsTheNewest)
+{
+    server::FrameRing ring(100, 10000);
+    auto entry = [](std::uint64_t seq, std::size_t bytes) {
+        server::RingEntry e;
+        e.seq = seq;
+        e.ifBlock = std::make_shared<const std::string>(bytes, 'x');
+        return e;
+    };
+    for (std::uint64_t seq = 1; seq <= 30; ++seq)
+        ring.push(entry(seq, 1000));
+    EXPECT_EQ(ring.size(), 10u);
+    EXPECT_EQ(ring.bytes(), 10000u);
+    server::RingEntry e;
+    ASSERT_TRUE(ring.after(0, e));
+    EXPECT_EQ(e.seq, 21u) << "the oldest went first";
+    ring.push(entry(31, 25000)); // alone larger than the budget
+    EXPECT_EQ(ring.size(), 1u);
+    ASSERT_TRUE(ring.newest(e));
+    EXPECT_EQ(e.seq, 31u);
+    ring.push(entry(32, 10));
+    EXPECT_EQ(ring.size(), 1u) << "the big one leaves as soon as a newer one is there";
+    EXPECT_EQ(ring.bytes(), 10u);
 }
