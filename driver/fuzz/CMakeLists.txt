@@ -60,3 +60,5 @@ radar_add_fuzzer(configjson SOURCES configjsonfuzzer.cpp LIBS radar_core DICT js
 radar_add_fuzzer(framecodec SOURCES framecodecfuzzer.cpp LIBS radar_core)
 # Recordings damaged on disk: open, read every table and frame, replay (mutated valid files).
 radar_add_fuzzer(recording SOURCES recordingfuzzer.cpp LIBS radar_recording MAX_LEN 4096)
+# The clients' answer reader: any bytes a server may send, cut anywhere, read as text or blocks.
+radar_add_fuzzer(answerreader SOURCES answerreaderfuzzer.cpp LIBS radar_wire MAX_LEN 4096)
