@@ -10,9 +10,10 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <sstream>
-#include <thread>
 
 using namespace radar;
 using namespace radar::test;
