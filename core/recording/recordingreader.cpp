@@ -30,6 +30,15 @@ std::uint64_t fileSize(const fs::path &path)
     return ec ? 0 : static_cast<std::uint64_t>(size);
 }
 
+// Frames are idx 0, 1, 2...: a row another tool gave a negative idx is outside the recording
+// (no read reaches it) instead of turning max(idx) + 1 into 2^64 - 92 frames.
+std::uint64_t frameCountFrom(const SqliteStatement &maxIdxRow)
+{
+    if (maxIdxRow.columnIsNull(0) || maxIdxRow.columnInt(0) < 0)
+        return 0;
+    return static_cast<std::uint64_t>(maxIdxRow.columnInt(0)) + 1;
+}
+
 } // namespace
 
 bool RecordingReader::fail(std::string &error, const std::string &message)
@@ -209,7 +218,7 @@ bool RecordingReader::loadCounts(std::string &error)
     SqliteStatement s(m_db.handle(), "SELECT max(idx), min(t_ns), max(t_ns) FROM frames");
     if (!s.ok() || s.step() != SQLITE_ROW)
         return fail(error, corrupt(s.ok() ? m_db.lastError() : s.prepareError()));
-    m_frameCount = s.columnIsNull(0) ? 0 : static_cast<std::uint64_t>(s.columnInt(0)) + 1;
+    m_frameCount = frameCountFrom(s);
     m_firstNs = static_cast<std::uint64_t>(s.columnInt(1));
     m_lastNs = static_cast<std::uint64_t>(s.columnInt(2));
     const std::string select = std::string("SELECT ") + kFrameColumns + " FROM frames ";
@@ -247,7 +256,7 @@ bool RecordingReader::refresh(std::string &error)
         error = corrupt(s.ok() ? m_db.lastError() : s.prepareError());
         return false;
     }
-    m_frameCount = s.columnIsNull(0) ? 0 : static_cast<std::uint64_t>(s.columnInt(0)) + 1;
+    m_frameCount = frameCountFrom(s);
     m_lastNs = static_cast<std::uint64_t>(s.columnInt(1));
     if (m_firstNs == 0 && m_frameCount > 0) {
         std::string ignored;

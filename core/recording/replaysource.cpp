@@ -45,7 +45,11 @@ bool ReplaySource::open(const std::string &path, std::string &error)
     m_lastSeq.reset();
     m_lastT.reset();
     m_error.clear();
-    return seekLocked(0);
+    if (seekLocked(0))
+        return true;
+    error = path + " cannot be replayed: " +
+            (m_lastError.empty() ? std::string("its first frame cannot be read") : m_lastError);
+    return false;
 }
 
 // The typical frame spacing: the mean over the whole recording, unless a time jump makes it

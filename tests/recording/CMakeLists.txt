@@ -4,6 +4,7 @@ set(recording_test_sources
   crash_test.cpp
   gaps_test.cpp
   migration_test.cpp
+  oddvalues_test.cpp
   replaysource_test.cpp
   roundtrip_test.cpp
   timejump_test.cpp
