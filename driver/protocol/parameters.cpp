@@ -1,5 +1,6 @@
 #include "parameters.h"
 
+#include "numbertext.h"
 #include "scpitoken.h"
 
 #include <charconv>
@@ -41,20 +42,16 @@ ScpiError notNumber(const Parameter &p, std::string_view name)
     return {code::DataTypeError, std::string(name) + ": '" + excerpt(p.text) + "' is not a number (decimal such as 250e6, or MIN, MAX, DEF)"};
 }
 
-// The text of a checked decimal as a double, independent of the C library's LC_NUMERIC: the
-// workbench runs the server under QApplication's locale, where strtod reads "12.5" as 12.
+// The text of a checked decimal as a double, with core's C-locale reader: the workbench runs the
+// server under QApplication's locale, where strtod read "12.5" as 12.
 std::optional<double> toDouble(std::string_view t, bool negativeExponent)
 {
-    std::string_view digits = t;
-    if (!digits.empty() && digits.front() == '+')
-        digits.remove_prefix(1); // from_chars takes '-' but not '+'
     double v = 0;
-    auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v, std::chars_format::general);
-    if (ec == std::errc::result_out_of_range && negativeExponent)
-        return t.front() == '-' ? -0.0 : 0.0; // underflow rounds to zero, as strtod did
-    if (ec != std::errc() || end != digits.data() + digits.size() || !std::isfinite(v))
-        return std::nullopt;
-    return v;
+    if (parseNumber(t, v))
+        return v;
+    if (negativeExponent)
+        return t.front() == '-' ? -0.0 : 0.0; // a checked decimal refused for this: underflow, zero as strtod had it
+    return std::nullopt;
 }
 
 template <typename T>
@@ -98,10 +95,7 @@ std::string formatNumber(double v)
 {
     if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 1e15)
         return integerText(static_cast<long long>(v));
-    char buf[48];
-    // to_chars with a precision prints as printf's %.10g in the C locale, whatever the process's.
-    auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 10);
-    return std::string(buf, r.ptr);
+    return numberText(v, 10); // %.10g in the C locale, whatever the process's
 }
 
 ScpiError readAnyNumber(const Parameter &p, std::string_view name, double &out)
