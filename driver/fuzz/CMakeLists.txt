@@ -58,7 +58,7 @@ radar_add_fuzzer(scene SOURCES scenefuzzer.cpp LIBS radar_sim DICT json.dict MAX
 radar_add_fuzzer(configjson SOURCES configjsonfuzzer.cpp LIBS radar_core DICT json.dict MAX_LEN 16384)
 # RLF1 frame blocks from the wire and from recordings: decoding never trusts the bytes.
 radar_add_fuzzer(framecodec SOURCES framecodecfuzzer.cpp LIBS radar_core)
-# Recordings damaged on disk: open, read every table and frame, replay (mutated valid files).
-radar_add_fuzzer(recording SOURCES recordingfuzzer.cpp LIBS radar_recording MAX_LEN 4096)
+# Recordings damaged on disk or odd from other tools: open, read every table and frame, replay.
+radar_add_fuzzer(recording SOURCES recordingfuzzer.cpp LIBS radar_recording SQLite::SQLite3 DICT recording.dict MAX_LEN 4096)
 # The clients' answer reader: any bytes a server may send, cut anywhere, read as text or blocks.
 radar_add_fuzzer(answerreader SOURCES answerreaderfuzzer.cpp LIBS radar_wire MAX_LEN 4096)

@@ -4,9 +4,11 @@
 // the reader opens it or refuses it with a reason, every frame reads or is reported damaged, and
 // replaying it ends or keeps going: never a crash, a hang or an unbounded allocation.
 //
-// Input: byte 0 bit 0 = 1: bytes 1.. are the whole file. Otherwise bytes 1.. are mutations of
+// Input, by byte 0: bit 0 set: bytes 1.. are the whole file. 0: bytes 1.. are mutations of
 // 4 bytes each: offset (uint16 little-endian, modulo the file size), operation (0 set, 1 xor,
-// 2 truncate the file here, 3 add), value.
+// 2 truncate the file here, 3 add), value. 2: bytes 1.. are SQL run on the valid recording (what
+// another tool could write into a sound SQLite file: wrong types, odd values, dropped tables),
+// fenced in: no ATTACH, no PRAGMA, 1 MB values, a bounded number of steps.
 
 #include "configjson.h"
 #include "manualclock.h"
@@ -15,6 +17,7 @@
 #include "replaysource.h"
 
 #include <nlohmann/json.hpp>
+#include <sqlite3.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -135,6 +138,27 @@ std::vector<std::uint8_t> fileFromInput(const std::uint8_t *data, std::size_t si
     return file;
 }
 
+int denyEscapes(void *, int action, const char *, const char *, const char *, const char *)
+{
+    return action == SQLITE_ATTACH || action == SQLITE_DETACH || action == SQLITE_PRAGMA ? SQLITE_DENY : SQLITE_OK;
+}
+
+void applySql(const fs::path &path, const std::uint8_t *sql, std::size_t size)
+{
+    sqlite3 *db = nullptr;
+    if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) == SQLITE_OK) {
+        sqlite3_limit(db, SQLITE_LIMIT_LENGTH, 1 << 20);
+        sqlite3_set_authorizer(db, denyEscapes, nullptr);
+        int steps = 0;
+        sqlite3_progress_handler(db, 1000, [](void *n) { return ++*static_cast<int *>(n) > 2000 ? 1 : 0; }, &steps);
+        const std::string text(reinterpret_cast<const char *>(sql), size);
+        sqlite3_exec(db, text.c_str(), nullptr, nullptr, nullptr);
+        sqlite3_set_authorizer(db, nullptr, nullptr);
+        sqlite3_exec(db, "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr);
+    }
+    sqlite3_close_v2(db);
+}
+
 // Everything a program does with a recording: the reader's every call, the exporters' walk
 // (shapes, cursor, configurations), and a replay that loops.
 void exercise(const std::string &path)
@@ -203,13 +227,16 @@ void exercise(const std::string &path)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
-    const std::vector<std::uint8_t> file = fileFromInput(data, size);
+    const bool sqlMode = size > 0 && (data[0] & 3) == 2;
+    const std::vector<std::uint8_t> file = sqlMode ? templateRecording() : fileFromInput(data, size);
     const fs::path path = workDir() / "input.radrec";
     removeRecording(path);
     {
         std::ofstream out(path, std::ios::binary);
         out.write(reinterpret_cast<const char *>(file.data()), static_cast<std::streamsize>(file.size()));
     }
+    if (sqlMode)
+        applySql(path, data + 1, size - 1);
     exercise(path.string());
     removeRecording(path);
     return 0;
