@@ -1,6 +1,7 @@
 #include "mapper.h"
 
 #include "logoddsmapper.h"
+#include "numbertext.h"
 #include "radarmapper.h"
 
 #include <algorithm>
@@ -66,10 +67,8 @@ bool Mapper::integrate(const Measurement &m, std::string &error)
     box = {std::min(box.x0, sx), std::min(box.y0, sy), std::max(box.x1, sx), std::max(box.y1, sy)};
     const double mb = double(m_grid.cellsAfterGrowth(box)) * m_grid.bytesPerCell() / 1.0e6;
     if (mb > m_params.maxMapMB) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, "measurement at (%.1f, %.1f) m would grow the map to %.0f MB; the limit (maxMapMB) is %.0f MB",
-                      p.x, p.y, mb, m_params.maxMapMB);
-        error = buf;
+        error = formatText("measurement at (%.1f, %.1f) m would grow the map to %.0f MB; the limit (maxMapMB) is %.0f MB",
+                           p.x, p.y, mb, m_params.maxMapMB);
         return false;
     }
     m_grid.ensure(box);

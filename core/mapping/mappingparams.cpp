@@ -1,5 +1,8 @@
 #include "mappingparams.h"
 
+#include "jsonparse.h"
+#include "numbertext.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -61,21 +64,23 @@ std::string knownKeys()
 // Sets one field from a JSON value; returns an error sentence or "".
 std::string assign(const Field &f, const nlohmann::json &v, MappingParams &p)
 {
+    // describeJson, not dump(): the value may be huge, or deep enough to overflow the stack.
     const std::string key = f.name;
     if (auto d = std::get_if<double MappingParams::*>(&f.member)) {
         if (!v.is_number())
-            return key + ": expected a number, got " + v.dump();
+            return key + ": expected a number, got " + describeJson(v);
         p.*(*d) = v.get<double>();
     } else if (auto i = std::get_if<int MappingParams::*>(&f.member)) {
         if (!v.is_number_integer())
-            return key + ": expected an integer, got " + v.dump();
-        const auto value = v.get<long long>();
-        if (value < -1000000 || value > 1000000)
-            return key + ": " + v.dump() + " is out of range";
-        p.*(*i) = static_cast<int>(value);
+            return key + ": expected an integer, got " + describeJson(v);
+        // An unsigned value beyond int64 must not wrap to a small negative one on the way in.
+        const bool tooLarge = v.is_number_unsigned() && v.get<unsigned long long>() > 1000000ULL;
+        if (tooLarge || v.get<long long>() < -1000000 || v.get<long long>() > 1000000)
+            return key + ": " + describeJson(v) + " is out of range";
+        p.*(*i) = static_cast<int>(v.get<long long>());
     } else if (auto b = std::get_if<bool MappingParams::*>(&f.member)) {
         if (!v.is_boolean())
-            return key + ": expected true or false, got " + v.dump();
+            return key + ": expected true or false, got " + describeJson(v);
         p.*(*b) = v.get<bool>();
     }
     return {};
@@ -83,11 +88,8 @@ std::string assign(const Field &f, const nlohmann::json &v, MappingParams &p)
 
 std::string range(const char *key, double v, double lo, double hi, const char *allowed)
 {
-    if (!std::isfinite(v) || v < lo || v > hi) {
-        std::ostringstream s;
-        s << key << ": " << v << " is not allowed; allowed: " << allowed;
-        return s.str();
-    }
+    if (!std::isfinite(v) || v < lo || v > hi)
+        return std::string(key) + ": " + numberText(v) + " is not allowed; allowed: " + allowed; // C locale
     return {};
 }
 
@@ -127,7 +129,7 @@ std::string validate(const MappingParams &p)
             return c;
     const double cells = p.rangeMaxM / p.resolutionM;
     if (cells > 20000)
-        return "rangeMaxM / resolutionM: " + std::to_string(cells) + " cells per beam is too many; allowed: at most 20000";
+        return "rangeMaxM / resolutionM: " + numberText(cells) + " cells per beam is too many; allowed: at most 20000";
     return {};
 }
 
@@ -144,7 +146,7 @@ bool paramsFromJson(const nlohmann::json &json, MappingParams &out, std::string 
             if (key == f.name)
                 field = &f;
         if (!field) {
-            error = key + ": unknown mapping parameter; known: " + knownKeys();
+            error = shortText(key) + ": unknown mapping parameter; known: " + knownKeys();
             return false;
         }
         if (std::string e = assign(*field, value, p); !e.empty()) {
@@ -162,16 +164,17 @@ bool paramsFromJson(const nlohmann::json &json, MappingParams &out, std::string 
 
 bool loadParamsFile(const std::string &path, MappingParams &out, std::string &error)
 {
-    std::ifstream in(path);
+    std::ifstream in(path, std::ios::binary);
     if (!in) {
         error = path + ": cannot open the mapping parameter file";
         return false;
     }
+    std::ostringstream text;
+    text << in.rdbuf();
+    // Core's parser: 1e400, deep nesting and syntax errors are one sentence with the JSON path.
     nlohmann::json json;
-    try {
-        json = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error &e) {
-        error = path + ": not valid JSON (" + e.what() + ")";
+    if (!parseJson(text.str(), json, error, {.root = "mapping parameters"})) {
+        error = path + ": " + error;
         return false;
     }
     if (!paramsFromJson(json, out, error)) {

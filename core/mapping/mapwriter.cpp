@@ -1,5 +1,7 @@
 #include "mapwriter.h"
 
+#include "numbertext.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -83,12 +85,10 @@ std::vector<std::uint8_t> encodePgm(const MapSnapshot &s)
 
 std::string yamlText(const MapSnapshot &s, const std::string &imageFile)
 {
-    char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "image: %s\nmode: trinary\nresolution: %.6f\norigin: [%.6f, %.6f, 0.0]\nnegate: 0\n"
-                  "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
-                  imageFile.c_str(), s.resolution, s.originXm(), s.originYm());
-    return buf;
+    // C-locale numbers: map_server reads "0.050000", not the "0,050000" of a Czech locale.
+    return formatText("image: %s\nmode: trinary\nresolution: %.6f\norigin: [%.6f, %.6f, 0.0]\nnegate: 0\n"
+                      "occupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                      imageFile, s.resolution, s.originXm(), s.originYm());
 }
 
 bool writeRosMap(const MapSnapshot &s, const std::string &prefix, std::string &error)

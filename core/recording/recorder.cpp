@@ -4,6 +4,7 @@
 #include "wallclock.h"
 
 #include "framecodec.h"
+#include "jsonparse.h"
 #include "radar/version.h"
 
 #include <nlohmann/json.hpp>
@@ -278,11 +279,14 @@ bool Recorder::addConfig(std::uint32_t configId, std::string_view json, std::str
     if (!usableLocked())
         return false;
     for (const auto &[name, text] : {std::pair{"configuration", json}, std::pair{"derived parameters", derivedJson}}) {
-        const auto parsed = nlohmann::json::parse(text, nullptr, false);
-        if (parsed.is_discarded() || !parsed.is_object())
+        // Core's parser: text no reader could load later (1e400, nesting beyond 64) is refused now.
+        nlohmann::json parsed;
+        std::string why;
+        if (!parseJson(text, parsed, why) || !parsed.is_object())
             return reject(std::string("the ") + name + " of config_id " + std::to_string(configId) +
                           " is not a JSON object (expected the CONFigure:" +
-                          (std::string_view(name) == "configuration" ? "ALL?" : "DERived?") + " answer)");
+                          (std::string_view(name) == "configuration" ? "ALL?" : "DERived?") + " answer)" +
+                          (why.empty() ? "" : ": " + why));
     }
     if (const auto it = m_configs.find(configId); it != m_configs.end()) {
         if (it->second == json)

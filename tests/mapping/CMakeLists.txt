@@ -1,6 +1,7 @@
 radar_add_test_suite(mapping_tests
   SOURCES
     grid_test.cpp
+    locale_test.cpp
     interpretation_test.cpp
     iteration_test.cpp
     output_test.cpp

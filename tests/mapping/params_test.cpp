@@ -1,5 +1,7 @@
 #include "mappingparams.h"
 
+#include "../core/localeguard.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -88,4 +90,51 @@ TEST(MappingParams, FileErrorsNameTheFile)
     EXPECT_TRUE(loadParamsFile(path, p, error)) << error;
     EXPECT_DOUBLE_EQ(p.resolutionM, 0.2);
     std::remove(path.c_str());
+}
+
+namespace {
+
+// Writes `text` as a parameter file, expects it refused with a short message starting with the
+// file's name and then `start`, and the parameters untouched.
+void expectFileRefused(const std::string &text, const std::string &start)
+{
+    const std::string path = std::string(RADAR_BINARY_DIR) + "/mapping-params-hostile.json";
+    std::ofstream(path, std::ios::binary) << text;
+    MappingParams p;
+    p.thresholdDb = 7.25;
+    std::string error;
+    EXPECT_FALSE(loadParamsFile(path, p, error)) << text.substr(0, 60);
+    EXPECT_EQ(error.rfind(path + ": " + start, 0), 0u) << error.substr(0, 300);
+    EXPECT_LT(error.size(), 1000u);
+    EXPECT_DOUBLE_EQ(p.thresholdDb, 7.25);
+    std::remove(path.c_str());
+}
+
+} // namespace
+
+TEST(MappingParams, HostileFilesAreRefusedWithThePath)
+{
+    expectFileRefused(R"({"resolutionM": 1e400})", "resolutionM: the number 1e400");
+    expectFileRefused(R"({"tileCells": -1e400})", "tileCells: the number -1e400");
+    // 2^64 - 1 read as long long is -1, which passed the +-1e6 check before.
+    expectFileRefused(R"({"tileCells": 18446744073709551615})", "tileCells: 18446744073709551615 is out of range");
+    expectFileRefused(R"({"tileCells": 18446744073709551616})", "tileCells: expected an integer, got 1.8446744073709552e+19");
+    expectFileRefused(R"({"sharpenWidth": 1e10})", "sharpenWidth: expected an integer");
+    expectFileRefused(R"({"exactArc": )" + std::string(150000, '[') + std::string(150000, ']') + "}", "exactArc[0][0]");
+    expectFileRefused(R"({"exactArc": )" + std::string(60, '[') + std::string(60, ']') + "}", "exactArc: expected true or false, got [[[[");
+    expectFileRefused(R"({"exactArc": ")" + std::string(1 << 20, 'y') + "\"}", "exactArc: expected true or false, got \"yyyy");
+    expectFileRefused("{\"" + std::string(1 << 20, 'k') + "\": 1}", "kkkk");
+}
+
+TEST(MappingParams, MessagesUseADecimalPointUnderACzechLocale)
+{
+    radar::test::CzechLocale czech;
+    ASSERT_TRUE(czech.active()) << "cs_CZ.UTF-8 is not installed (scripts/install-deps.sh generates it)";
+    MappingParams p;
+    p.resolutionM = 0.0025;
+    EXPECT_EQ(validate(p), "resolutionM: 0.0025 is not allowed; allowed: 0.005 to 5 m");
+    p = MappingParams{};
+    std::string error;
+    ASSERT_TRUE(paramsFromJson(nlohmann::json::parse(R"({"resolutionM": 0.125})"), p, error)) << error;
+    EXPECT_EQ(p.resolutionM, 0.125);
 }
