@@ -2,11 +2,13 @@
 
 #include "configjson.h"
 #include "framecodec.h"
+#include "numbertext.h"
 #include "signalchain.h"
 #include "validation.h"
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 namespace radar::server {
@@ -23,11 +25,12 @@ SharedBytes encodeBlock(const Frame &frame, std::vector<std::uint8_t> &scratch)
 std::string targetsLine(std::uint64_t seq, const std::vector<Target> &targets)
 {
     std::string s = "{\"seq\":" + std::to_string(seq) + ",\"targets\":[";
-    char buf[96];
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-        std::snprintf(buf, sizeof buf, "%s{\"range_m\":%.6g,\"level_db\":%.4g}", i ? "," : "", targets[i].rangeM, targets[i].levelDb);
-        s += buf;
-    }
+    // C-locale numbers: under QApplication's cs_CZ locale snprintf would write 3,5 (invalid JSON);
+    // a non-finite value, which JSON cannot hold, is null.
+    const auto number = [](double v, int digits) { return std::isfinite(v) ? numberText(v, digits) : std::string("null"); };
+    for (std::size_t i = 0; i < targets.size(); ++i)
+        s += formatText("%s{\"range_m\":%s,\"level_db\":%s}", i ? "," : "", number(targets[i].rangeM, 6),
+                        number(targets[i].levelDb, 4));
     s += "]}\n";
     return s;
 }

@@ -2,6 +2,7 @@
 
 #include "configjson.h"
 #include "constanttime.h"
+#include "jsonparse.h"
 #include "parameters.h"
 #include "scpitoken.h"
 #include "physics.h"
@@ -276,8 +277,13 @@ ScpiError CommandHandler::setAll(const ProgramUnit &u)
         return e;
     if (u.params[0].type == Parameter::Type::Token)
         return {DataTypeError, "CONF:ALL takes the JSON object as a quoted string or a block #<d><len><json>"};
-    auto j = nlohmann::json::parse(u.params[0].text, nullptr, false);
-    if (j.is_discarded() || !j.is_object())
+    // Core's parser: bad JSON (1e400, nesting beyond 64, syntax) is -224 naming the JSON path,
+    // never an exception on the network thread.
+    nlohmann::json j;
+    std::string error;
+    if (!parseJson(u.params[0].text, j, error, {.root = "CONF:ALL"}))
+        return {IllegalParameterValue, error};
+    if (!j.is_object())
         return {IllegalParameterValue, "CONF:ALL needs a JSON object such as {\"samples\":512,\"divider\":4}"};
     j.erase("config_id"); // as CONF:ALL? answers them: not settings
     j.erase("step");

@@ -1,6 +1,7 @@
 // CommandHandler, second part: measurement, fetch, pose, motion devices and simulation.
 #include "commandhandler.h"
 
+#include "numbertext.h"
 #include "parameters.h"
 #include "scpitoken.h"
 
@@ -41,9 +42,7 @@ std::string formatPoseValue(float v)
 {
     if (std::isnan(v))
         return "NAN";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.7g", static_cast<double>(v)); // a float's precision, no noise digits
-    return buf;
+    return numberText(v, 7); // a float's precision, no noise digits; C locale under any setlocale()
 }
 
 } // namespace

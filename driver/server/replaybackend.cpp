@@ -44,14 +44,8 @@ bool ReplayBackend::configOf(std::uint32_t recordedId, RadarConfig &out, std::st
         error = "recording has no configuration " + std::to_string(recordedId);
         return false;
     }
-    auto j = nlohmann::json::parse(record->json, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) {
-        error = "configuration " + std::to_string(recordedId) + " of the recording is not a JSON object";
-        return false;
-    }
-    j.erase("config_id");
-    j.erase("step"); // derived, not a setting
-    auto errors = fromJson(j, RadarConfig{}, out);
+    // fromJsonText ignores config_id and step (informative keys) and never throws on bad text.
+    auto errors = fromJsonText(record->json, RadarConfig{}, out, "JSON");
     if (!errors.empty()) {
         error = "configuration " + std::to_string(recordedId) + " of the recording: " + joinMessages(errors);
         return false;

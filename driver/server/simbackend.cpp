@@ -1,5 +1,7 @@
 #include "simbackend.h"
 
+#include "jsonparse.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -307,9 +309,11 @@ std::optional<Pose> SimBackend::drivenPose(double) const
 
 bool SimBackend::setSceneText(const std::string &json, std::string &error)
 {
-    nlohmann::json j = nlohmann::json::parse(json, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) {
-        error = "$: not a JSON object";
+    nlohmann::json j;
+    if (!parseJson(json, j, error, {.root = "scene"}))
+        return false;
+    if (!j.is_object()) {
+        error = "scene: not a JSON object";
         return false;
     }
     if (!j.contains("name") || !j["name"].is_string()) {
