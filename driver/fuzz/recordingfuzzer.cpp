@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
 
+#include <cctype>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -152,7 +153,12 @@ void applySql(const fs::path &path, const std::uint8_t *sql, std::size_t size)
         int steps = 0;
         sqlite3_progress_handler(db, 1000, [](void *n) { return ++*static_cast<int *>(n) > 2000 ? 1 : 0; }, &steps);
         const std::string text(reinterpret_cast<const char *>(sql), size);
-        sqlite3_exec(db, text.c_str(), nullptr, nullptr, nullptr);
+        std::string lower = text;
+        for (char &c : lower)
+            c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        // VACUUM INTO writes a file wherever it is told: the one statement kept out by name.
+        if (lower.find("vacuum") == std::string::npos)
+            sqlite3_exec(db, text.c_str(), nullptr, nullptr, nullptr);
         sqlite3_set_authorizer(db, nullptr, nullptr);
         sqlite3_exec(db, "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr);
     }
