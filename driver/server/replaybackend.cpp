@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <iostream>
+
 namespace radar::server {
 
 ReplayBackend::ReplayBackend(std::string path, bool fast) : m_path(std::move(path)), m_fast(fast) {}
@@ -54,6 +56,15 @@ bool ReplayBackend::configOf(std::uint32_t recordedId, RadarConfig &out, std::st
     return true;
 }
 
+// A recording with a time jump plays on with the jump shortened; say so once, not per frame.
+void ReplayBackend::logNoticeOnce()
+{
+    if (m_noticeLogged || m_source->shortenedSteps() == 0)
+        return;
+    m_noticeLogged = true;
+    std::cerr << "lambda-radard: " << m_source->notice() << std::endl;
+}
+
 bool ReplayBackend::acquire(AcquireContext &context, std::vector<std::int16_t> &codes, std::string &error)
 {
     // Spectrum frames are skipped: the server recomputes spectra from the IF it serves.
@@ -63,6 +74,7 @@ bool ReplayBackend::acquire(AcquireContext &context, std::vector<std::int16_t> &
             error = m_source->atEnd() ? "recording ended: " + m_source->error() : "no frame from the recording within 1 s";
             return false;
         }
+        logNoticeOnce();
         if (frame.kind != FrameKind::If)
             continue;
         RadarConfig config;
