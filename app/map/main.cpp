@@ -4,6 +4,7 @@
 #include "mapinputs.h"
 #include "mapoptions.h"
 #include "mapquality.h"
+#include "jsonparse.h"
 #include "mapwriter.h"
 #include "scene.h"
 
@@ -11,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "radar/version.h"
 
@@ -25,14 +27,14 @@ namespace {
 
 bool evaluate(const mapapp::MapOptions &o, const mapping::MappingParams &params, const mapping::MapSnapshot &snapshot)
 {
-    std::ifstream in(o.scene);
+    std::ifstream in(o.scene, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
     mapping::GroundTruth truth;
     std::string error;
-    nlohmann::json scene;
-    try {
-        scene = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception &e) {
-        std::cerr << "radar-map: " << o.scene << ": not valid JSON (" << e.what() << ")\n";
+    nlohmann::json scene; // core's parser: never throws, refuses deep nesting, names the path
+    if (!parseJson(text.str(), scene, error, {.root = "scene"})) {
+        std::cerr << "radar-map: " << o.scene << ": " << error << "\n";
         return false;
     }
     if (!mapping::groundTruthFromScene(scene, truth, error)) {

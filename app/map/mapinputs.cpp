@@ -3,6 +3,7 @@
 #include "configjson.h"
 #include "derivedparams.h"
 #include "ifprocessor.h"
+#include "jsonparse.h"
 #include "radarconfig.h"
 #include "recordingreader.h"
 #include "simulator.h"
@@ -14,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <sstream>
 
 namespace radar::mapapp {
 
@@ -26,11 +28,11 @@ bool loadRadarConfig(const std::string &path, RadarConfig &out, std::string &err
         error = path + ": cannot open the radar configuration";
         return false;
     }
-    nlohmann::json json;
-    try {
-        json = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception &e) {
-        error = path + ": not valid JSON (" + e.what() + ")";
+    std::ostringstream text;
+    text << in.rdbuf();
+    nlohmann::json json; // core's parser: 1e400, deep nesting and syntax errors name the JSON path
+    if (!parseJson(text.str(), json, error, {.root = "configuration"})) {
+        error = path + ": " + error;
         return false;
     }
     if (json.is_object())
@@ -98,13 +100,12 @@ struct ConfigProcessing {
 
 bool prepareConfig(const recording::ConfigRecord &rec, bool perRamp, ConfigProcessing &out, std::string &error)
 {
+    // Core's parser: a mutated recording may hold 1e400 or a value nested deep enough that
+    // copying it would overflow the stack.
     nlohmann::json json, derivedJson;
-    try {
-        json = nlohmann::json::parse(rec.json);
-        if (!rec.derivedJson.empty())
-            derivedJson = nlohmann::json::parse(rec.derivedJson);
-    } catch (const nlohmann::json::exception &e) {
-        error = "configuration " + std::to_string(rec.configId) + " is not valid JSON (" + e.what() + ")";
+    std::string why;
+    if (!parseJson(rec.json, json, why) || (!rec.derivedJson.empty() && !parseJson(rec.derivedJson, derivedJson, why))) {
+        error = "configuration " + std::to_string(rec.configId) + " is not valid JSON (" + why + ")";
         return false;
     }
     RadarConfig config;

@@ -1,5 +1,7 @@
 #include "mapoptions.h"
 
+#include "numbertext.h"
+
 #include <cmath>
 #include <cstdlib>
 
@@ -7,11 +9,10 @@ namespace radar::mapapp {
 
 namespace {
 
+// The C locale's decimal point whatever the environment says (numbertext.h).
 bool number(const std::string &text, double &out)
 {
-    char *end = nullptr;
-    out = std::strtod(text.c_str(), &end);
-    return !text.empty() && end && *end == '\0' && std::isfinite(out);
+    return parseNumber(text, out);
 }
 
 } // namespace

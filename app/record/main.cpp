@@ -7,6 +7,7 @@
 #include "recordsession.h"
 
 #include "radar/version.h"
+#include "numbertext.h"
 #include "recorder.h"
 #include "syncclient.h"
 
@@ -60,10 +61,8 @@ struct Options {
 
 bool parsePositive(const std::string &text, double &value)
 {
-    char *end = nullptr;
-    errno = 0;
-    value = std::strtod(text.c_str(), &end);
-    return !text.empty() && end == text.c_str() + text.size() && errno == 0 && value > 0 && value < 1e9;
+    // The C locale's decimal point whatever the environment says (numbertext.h).
+    return radar::parseNumber(text, value) && value > 0 && value < 1e9;
 }
 
 // 0 on success, else the exit code after printing the reason.

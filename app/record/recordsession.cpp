@@ -47,7 +47,9 @@ bool RecordSession::recordCurrentConfig()
     if (!m_client.query("CONF:ALL?", all, error) || !m_client.query("CONF:DER?", derived, error))
         return fail("cannot read the server's configuration: " + error);
     const auto json = nlohmann::json::parse(all, nullptr, false);
-    if (!json.is_object() || !json.contains("config_id") || !json["config_id"].is_number_unsigned())
+    // config_id is 32 bits: a larger value must not be cut into another configuration's id.
+    if (!json.is_object() || !json.contains("config_id") || !json["config_id"].is_number_unsigned() ||
+        json["config_id"].get<std::uint64_t>() > 0xFFFFFFFFu)
         return fail("the server's CONF:ALL? answer has no config_id: " + all.substr(0, 80));
     if (!m_recorder.addConfig(json["config_id"].get<std::uint32_t>(), all, derived))
         return fail(m_recorder.lastError());
