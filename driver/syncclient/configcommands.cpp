@@ -1,8 +1,8 @@
 #include "configcommands.h"
 
+#include "numbertext.h"
 #include "validation.h"
 
-#include <cstdio>
 #include <functional>
 
 namespace radar::client {
@@ -14,11 +14,10 @@ struct Step {
     std::function<void(RadarConfig &)> apply;
 };
 
+// The C locale's decimal point: the server reads "2.5e+08", never the "2,5e+08" of cs_CZ.
 std::string number(double v)
 {
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.12g", v);
-    return buf;
+    return numberText(v, 12);
 }
 
 std::vector<Step> differingSteps(const RadarConfig &from, const RadarConfig &to)

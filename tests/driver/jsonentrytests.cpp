@@ -1,6 +1,7 @@
 // The server's JSON entry points (CONFigure:ALL, SIMulation:SCENe) under hostile JSON, and its
 // JSON and number answers under a Czech locale: refused with -224 or -222 naming what is wrong,
 // nothing changes, the server keeps answering.
+#include "configcommands.h"
 #include "testserver.h"
 
 #include "../core/localeguard.h"
@@ -118,4 +119,19 @@ TEST(JsonEntry, AnswersUseADecimalPointUnderACzechLocale)
     EXPECT_EQ(q(c, "CONF:DET:THR?"), "-42.5");
     const std::string all = q(c, "CONF:ALL?");
     EXPECT_NE(all.find("\"threshold_db\":-42.5"), std::string::npos) << all;
+}
+
+TEST(JsonEntry, ConfigCommandsUseADecimalPointUnderACzechLocale)
+{
+    CzechLocale czech;
+    ASSERT_TRUE(czech.active());
+    RadarConfig to;
+    to.detector.thresholdDb = -42.5;
+    to.detector.falseAlarmProbability = 0.0025;
+    bool sawThreshold = false;
+    for (const std::string &command : client::configCommands(RadarConfig{}, to)) {
+        EXPECT_FALSE(hasDecimalComma(command)) << command;
+        sawThreshold = sawThreshold || command.find("-42.5") != std::string::npos;
+    }
+    EXPECT_TRUE(sawThreshold);
 }
