@@ -232,8 +232,8 @@
         <translation>Bez spojení s %1 (%2). Automaticky zkouším znovu, pokus %3.</translation>
     </message>
     <message>
-        <source>The server %1 refused the token (%2). Enter the right token and connect again.</source>
-        <translation>Server %1 odmítl token (%2). Zadejte správný token a připojte se znovu.</translation>
+        <source>The server %1 wants the right token (%2). Enter it and connect again.</source>
+        <translation>Server %1 vyžaduje správný token (%2). Zadejte ho a připojte se znovu.</translation>
     </message>
     <message>
         <source>The server %1 does not speak this protocol (%2).</source>

@@ -147,7 +147,7 @@ QString ConnectionModel::bannerText() const
             .arg(where, m_reason.isEmpty() ? stateName(m_state) : m_reason)
             .arg(m_attempts + 1);
     case LinkState::AuthFailed:
-        return tr("The server %1 refused the token (%2). Enter the right token and connect again.").arg(where, m_reason);
+        return tr("The server %1 wants the right token (%2). Enter it and connect again.").arg(where, m_reason);
     case LinkState::Incompatible:
         return tr("The server %1 does not speak this protocol (%2).").arg(where, m_reason);
     default:
