@@ -3,6 +3,7 @@
 #include "fielderrortext.h"
 
 #include "configjson.h"
+#include "jsonparse.h"
 #include "validation.h"
 
 #include <QCoreApplication>
@@ -109,12 +110,14 @@ bool PresetStore::loadFile(const QString &path, RadarConfig &out, QString &error
         return false;
     }
     const QByteArray bytes = file.readAll();
-    const nlohmann::json json = nlohmann::json::parse(bytes.constBegin(), bytes.constEnd(), nullptr, false);
-    if (json.is_discarded()) {
+    // Core's parser: never throws (1e400), and refuses nesting beyond 64 levels before a deep
+    // value exists (copying or printing one would overflow the stack).
+    nlohmann::json settings;
+    std::string why;
+    if (!parseJson(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), settings, why)) {
         error = tr("%1 is not valid JSON; a preset is a JSON object of configuration keys").arg(path);
         return false;
     }
-    nlohmann::json settings = json;
     if (settings.is_object()) {
         // A saved CONF:ALL? answer carries informative keys the configuration does not take.
         settings.erase("config_id");

@@ -66,3 +66,33 @@ TEST(PresetStore, BadNamesAndBadFilesAreRefusedWithAReason)
     store.all();
     EXPECT_EQ(store.problems().size(), 2);
 }
+
+TEST(PresetStore, HostileFilesAreRefusedWithoutHarm)
+{
+    QTemporaryDir dir;
+    const auto write = [&](const char *name, const std::string &text) {
+        QFile f(dir.filePath(name));
+        EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write(text.data(), static_cast<qint64>(text.size()));
+        return dir.filePath(name);
+    };
+    // Copying or printing a value this deep overflowed the stack; 1e400 threw in other parsers.
+    const std::string deep = R"({"samples": )" + std::string(150000, '[') + std::string(150000, ']') + "}";
+    std::string objects;
+    for (int i = 0; i < 150000; ++i)
+        objects += R"({"a":)";
+    objects += "1" + std::string(150000, '}');
+    for (const auto &[name, text] : {std::pair{"deep.json", deep}, std::pair{"objects.json", objects},
+                                     std::pair{"big.json", std::string(R"({"samples": 1e400})")}}) {
+        RadarConfig out;
+        out.processing.padding = 3;
+        QString error;
+        EXPECT_FALSE(PresetStore::loadFile(write(name, text), out, error)) << name;
+        EXPECT_TRUE(error.contains("not valid JSON")) << error.toStdString();
+        EXPECT_EQ(out.processing.padding, 3);
+    }
+    RadarConfig out;
+    QString error;
+    EXPECT_FALSE(PresetStore::loadFile(write("wrap.json", R"({"samples": 4294967584})"), out, error));
+    EXPECT_TRUE(error.contains("4294967584")) << error.toStdString();
+}
