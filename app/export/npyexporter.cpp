@@ -86,7 +86,7 @@ bool writeJson(const fs::path &path, const nlohmann::json &j, std::vector<std::p
     temp += ".part";
     renames.emplace_back(temp, path);
     std::ofstream out(temp);
-    out << j.dump(2) << "\n";
+    out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n"; // a damaged string must not throw
     if (!out.flush()) {
         error = "cannot write " + path.string();
         return false;

@@ -15,7 +15,7 @@ set(recording_test_libs radar_recording radar_core SQLite::SQLite3 nlohmann_json
 # The exporters' tests join when app/export is part of the build.
 if(TARGET radar_exporters)
   find_package(HDF5 REQUIRED COMPONENTS C)
-  list(APPEND recording_test_sources export_test.cpp)
+  list(APPEND recording_test_sources export_test.cpp exportjson_test.cpp)
   list(APPEND recording_test_libs radar_exporters HDF5::HDF5)
 endif()
 # radar-record end to end needs the sync client (and runs lambda-radard when it is built).
