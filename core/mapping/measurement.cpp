@@ -1,5 +1,7 @@
 #include "measurement.h"
 
+#include "numbertext.h"
+
 #include <cmath>
 
 namespace radar::mapping {
@@ -15,7 +17,7 @@ std::optional<Measurement> measurementFromFrame(const Frame &frame, double binM,
         return std::nullopt;
     }
     if (!(binM > 0) || !std::isfinite(binM)) {
-        error = "bin size " + std::to_string(binM) + " m is not a positive number";
+        error = "bin size " + numberText(binM) + " m is not a positive number"; // C locale
         return std::nullopt;
     }
     Measurement m;

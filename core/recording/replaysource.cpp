@@ -1,5 +1,7 @@
 #include "replaysource.h"
 
+#include "numbertext.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -135,7 +137,7 @@ bool ReplaySource::setSpeed(double speed)
 {
     std::lock_guard lock(m_mutex);
     if (!(speed > 0) || !std::isfinite(speed)) {
-        m_lastError = "replay speed " + std::to_string(speed) + " is not allowed (a factor > 0; 1 = real time)";
+        m_lastError = "replay speed " + numberText(speed) + " is not allowed (a factor > 0; 1 = real time)"; // C locale
         return false;
     }
     const std::int64_t now = m_clock->nowNs();

@@ -1,6 +1,7 @@
 // The mapping engine's texts under a Czech locale (decimal comma), as in the workbench, which
 // writes maps from inside QApplication: the ROS map YAML and the messages keep a decimal point.
 #include "mapper.h"
+#include "measurement.h"
 #include "mapwriter.h"
 
 #include "../core/localeguard.h"
@@ -35,4 +36,17 @@ TEST(MappingLocale, RosMapYamlUsesADecimalPoint)
     EXPECT_NE(yaml.str().find("origin: [-1.500000, 2.050000, 0.0]\n"), std::string::npos) << yaml.str();
     for (const char *ext : {".yaml", ".pgm"})
         std::remove((prefix + ext).c_str());
+}
+
+TEST(MappingLocale, MeasurementMessagesUseADecimalPoint)
+{
+    radar::test::CzechLocale czech;
+    ASSERT_TRUE(czech.active());
+    radar::Frame frame;
+    frame.kind = radar::FrameKind::Spectrum;
+    frame.pose.x = frame.pose.y = frame.pose.headingDeg = 0.0f;
+    frame.spectrumDb = {-50.0f, -40.0f};
+    std::string error;
+    EXPECT_FALSE(measurementFromFrame(frame, -0.5, error));
+    EXPECT_NE(error.find("bin size -0.5 m"), std::string::npos) << error;
 }
