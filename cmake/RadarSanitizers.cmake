@@ -21,6 +21,22 @@ else()
 endif()
 set(RADAR_SANITIZER_COMPILE_FLAGS ${_radar_sanitizers})
 
+# TSan's shadow memory needs the classic address layout; with the high mmap randomisation of
+# recent kernels every TSan program dies at start ("unexpected memory mapping"), gtest's test
+# discovery after the link included. Run them with ASLR off: CMake starts test executables, at
+# discovery and under ctest, through the "emulator".
+if(_radar_sanitize STREQUAL "thread")
+  find_program(RADAR_SETARCH setarch)
+  if(RADAR_SETARCH)
+    set(CMAKE_CROSSCOMPILING_EMULATOR ${RADAR_SETARCH} ${CMAKE_HOST_SYSTEM_PROCESSOR} -R)
+  endif()
+  # The resolvers of target_clones (core/kernels.cpp, the simulator, the mapper) run while the
+  # program is relocated, before the TSan runtime is up, and crash it when instrumented. TSan
+  # builds look for races, not speed: only the default version is built (the attribute becomes
+  # a harmless `unused`).
+  list(APPEND RADAR_SANITIZER_COMPILE_FLAGS "-Dtarget_clones(...)=unused")
+endif()
+
 if(RADAR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "RADAR_FUZZ needs clang's libFuzzer: configure with CC=clang CXX=clang++")

@@ -15,7 +15,7 @@ function(radar_add_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(area core sim recording mapping driver widgets app)
+foreach(area core sim recording mapping driver widgets app soak)
   set(part ${area})
   if(area MATCHES "^(sim|recording|mapping)$")
     set(part core/${area})
