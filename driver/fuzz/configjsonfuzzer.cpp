@@ -1,9 +1,10 @@
 // libFuzzer target: arbitrary bytes as a configuration document, the way CONF:ALL, presets and
-// a recording's stored config reach core: parsed without exceptions, then applied with
-// fromJson(). Bad input is refused with errors and leaves the configuration unchanged; what is
-// accepted survives the round trip through toJson().
+// a recording's stored config reach core: core's parseJson() (never throws, caps nesting), then
+// fromJson(). Bad input is refused with a reason and leaves the configuration unchanged; what
+// is accepted survives the round trip through toJson().
 
 #include "configjson.h"
+#include "jsonparse.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,9 +27,14 @@ namespace {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     std::string text(reinterpret_cast<const char *>(data), size);
-    auto j = nlohmann::json::parse(text, nullptr, false);
-    if (j.is_discarded())
+    nlohmann::json j;
+    std::string error;
+    if (!radar::parseJson(text, j, error, {.root = "CONF:ALL"})) {
+        if (error.empty())
+            finding("a document was refused without a reason");
         return 0;
+    }
+    (void)radar::describeJson(j); // what error messages show of a value: any value, any depth
     const radar::RadarConfig base;
     radar::RadarConfig out;
     out.adc.samples = base.adc.samples + 1; // a marker: a refusal must leave `out` untouched
