@@ -18,8 +18,4 @@ if(TARGET radar_client)
     LIBS radar_client radar_driver radar_syncclient radar_core Qt6::Core Qt6::Network Qt6::Test)
 endif()
 
-# The parser fuzzer, run for a bounded time when the build has it (clang builds).
-if(TARGET scpi_fuzzer)
-  add_test(NAME driver_scpi_fuzzer COMMAND scpi_fuzzer -max_total_time=20 -rss_limit_mb=1024 -timeout=10)
-  set_tests_properties(driver_scpi_fuzzer PROPERTIES TIMEOUT 120)
-endif()
+# The fuzzers register their own bounded-time tests (label "fuzz"): driver/fuzz/CMakeLists.txt.
