@@ -28,9 +28,8 @@ bool loadConfigs(const recording::RecordingReader &reader, std::map<std::uint32_
                  std::string &error)
 {
     for (const auto &c : reader.configs()) {
-        const auto json = nlohmann::json::parse(c.json, nullptr, false);
         RadarConfig config;
-        const auto errors = fromJson(json, RadarConfig{}, config); // a parse failure is not an object either
+        const auto errors = fromJsonText(c.json, RadarConfig{}, config, "configuration " + std::to_string(c.configId));
         if (!errors.empty()) {
             error = "config_id " + std::to_string(c.configId) + " in the recording is not a valid configuration: " +
                     joinMessages(errors);

@@ -2,6 +2,7 @@
 
 #include "exportshapes.h"
 #include "hdf5writer.h"
+#include "jsonparse.h"
 
 #include "radar/version.h"
 
@@ -20,8 +21,9 @@ struct ShapeDatasets {
 
 nlohmann::json parseObject(const std::string &text)
 {
-    auto j = nlohmann::json::parse(text, nullptr, false);
-    return j.is_object() ? j : nlohmann::json::object();
+    nlohmann::json j;
+    std::string error;
+    return radar::parseJson(text, j, error) && j.is_object() ? j : nlohmann::json::object();
 }
 
 bool writeSession(hid_t root, const recording::RecordingReader &reader)

@@ -1,6 +1,7 @@
 #include "recordsession.h"
 
 #include "framecodec.h"
+#include "jsonparse.h"
 
 #include <nlohmann/json.hpp>
 
@@ -46,7 +47,9 @@ bool RecordSession::recordCurrentConfig()
     std::string all, derived, error;
     if (!m_client.query("CONF:ALL?", all, error) || !m_client.query("CONF:DER?", derived, error))
         return fail("cannot read the server's configuration: " + error);
-    const auto json = nlohmann::json::parse(all, nullptr, false);
+    nlohmann::json json;
+    if (!parseJson(all, json, error, {.root = "CONF:ALL?"}))
+        return fail("the server's CONF:ALL? answer is not JSON: " + error);
     // config_id is 32 bits: a larger value must not be cut into another configuration's id.
     if (!json.is_object() || !json.contains("config_id") || !json["config_id"].is_number_unsigned() ||
         json["config_id"].get<std::uint64_t>() > 0xFFFFFFFFu)

@@ -1,6 +1,7 @@
 #include "replaycontroller.h"
 
 #include "configjson.h"
+#include "jsonparse.h"
 #include "replaysource.h"
 
 #include <nlohmann/json.hpp>
@@ -47,13 +48,16 @@ bool ReplayController::announceConfig(std::uint32_t configId)
     const recording::ConfigRecord *record = m_source->config(configId);
     if (!record)
         return false;
-    nlohmann::json json = nlohmann::json::parse(record->json, nullptr, false);
+    nlohmann::json json;
+    std::string error;
+    if (!parseJson(record->json, json, error))
+        return false;
     if (json.is_object()) {
         json.erase("config_id");
         json.erase("step");
     }
     RadarConfig config;
-    if (json.is_discarded() || !fromJson(json, RadarConfig{}, config).empty())
+    if (!fromJson(json, RadarConfig{}, config).empty())
         return false;
     m_sink->setConfiguration(config, configId, derive(config));
     m_announced.insert(configId);

@@ -3,6 +3,7 @@
 #include "answerkind.h"
 #include "answerreader.h"
 #include "configjson.h"
+#include "jsonparse.h"
 #include "framecodec.h"
 #include "validation.h"
 
@@ -500,8 +501,11 @@ void RadarClient::requestConfig()
     d->send(QStringLiteral("CONF:DER?"), true, [this, configJson](bool ok, const QByteArray &, int code, const QString &error) {
         if (!ok)
             return emit commandFailed(QStringLiteral("CONF:DER?"), code, error);
-        auto j = nlohmann::json::parse(configJson->toStdString(), nullptr, false);
-        if (j.is_discarded() || !j.is_object() || !j.contains("config_id"))
+        nlohmann::json j;
+        std::string parseError;
+        if (!radar::parseJson(configJson->toStdString(), j, parseError, {.root = "CONF:ALL?"}))
+            return emit commandFailed(QStringLiteral("CONF:ALL?"), -100, QString::fromStdString(parseError));
+        if (!j.is_object() || !j.contains("config_id"))
             return emit commandFailed(QStringLiteral("CONF:ALL?"), -100, tr("the server's configuration is not a JSON object with config_id"));
         quint32 id = j["config_id"].is_number_unsigned() ? j["config_id"].get<quint32>() : 0;
         j.erase("config_id");
