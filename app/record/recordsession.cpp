@@ -39,13 +39,18 @@ void RecordSession::restoreAcquisition()
         m_client.command("INIT:CONT OFF", error);
 }
 
-// Asks for the current configuration; the answer may already be newer than the frame that
-// prompted the question (a change takes effect at the next acquisition): then that frame's
-// configuration stays unknown and handle() skips it.
-bool RecordSession::recordCurrentConfig()
+// Asks for the configuration of a frame by its config_id: the radar may have moved on to a newer
+// one since the frame was taken. A server that no longer holds that id (or does not know the
+// extension) answers with its current configuration; if that is newer than the frame, the
+// frame's configuration stays unknown and handle() skips it (counted as missed).
+bool RecordSession::recordConfig(std::uint32_t configId)
 {
     std::string all, derived, error;
-    if (!m_client.query("CONF:ALL?", all, error) || !m_client.query("CONF:DER?", derived, error))
+    const std::string id = " " + std::to_string(configId);
+    const bool byId = m_client.query("CONF:ALL?" + id, all, error) && m_client.query("CONF:DER?" + id, derived, error);
+    if (!byId && !m_client.isConnected())
+        return fail("lost the server: " + error);
+    if (!byId && (!m_client.query("CONF:ALL?", all, error) || !m_client.query("CONF:DER?", derived, error)))
         return fail("cannot read the server's configuration: " + error);
     nlohmann::json json;
     if (!parseJson(all, json, error, {.root = "CONF:ALL?"}))
@@ -123,7 +128,7 @@ bool RecordSession::handle(Frame &&frame, const RecordLimits &limits)
         return true;
     if (!m_recorder.hasConfig(frame.configId)) {
         std::vector<Frame> later;
-        if (!drain(&later) || !recordCurrentConfig())
+        if (!drain(&later) || !recordConfig(frame.configId))
             return false;
         if (m_recorder.hasConfig(frame.configId))
             later.insert(later.begin(), std::move(frame));

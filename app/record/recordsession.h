@@ -43,7 +43,7 @@ public:
 private:
     enum class Reply { Frame, Timeout, Failed };
     bool startAcquisition();
-    bool recordCurrentConfig();
+    bool recordConfig(std::uint32_t configId);
     bool sendFetch();
     Reply readFetch(Frame &frame);
     bool drain(std::vector<Frame> *keep);

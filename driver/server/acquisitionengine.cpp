@@ -109,6 +109,36 @@ std::uint32_t AcquisitionEngine::configId() const
     return m_configId;
 }
 
+std::uint32_t AcquisitionEngine::currentConfig(RadarConfig &out) const
+{
+    std::lock_guard lock(m_mutex);
+    out = m_config;
+    return m_configId;
+}
+
+bool AcquisitionEngine::configById(std::uint32_t id, RadarConfig &out) const
+{
+    std::lock_guard lock(m_mutex);
+    if (id == m_configId) {
+        out = m_config;
+        return true;
+    }
+    for (const auto &[oldId, config] : m_configHistory) {
+        if (oldId == id) {
+            out = config;
+            return true;
+        }
+    }
+    return false;
+}
+
+void AcquisitionEngine::rememberConfig()
+{
+    m_configHistory.emplace_back(m_configId, m_config);
+    if (m_configHistory.size() > kConfigHistory)
+        m_configHistory.pop_front();
+}
+
 protocol::ScpiError AcquisitionEngine::setConfig(const RadarConfig &config)
 {
     auto errors = validate(config);
@@ -122,6 +152,7 @@ protocol::ScpiError AcquisitionEngine::setConfig(const RadarConfig &config)
     }
     std::lock_guard lock(m_mutex);
     if (!(config == m_config)) {
+        rememberConfig();
         m_config = config;
         ++m_configId;
     }
@@ -219,6 +250,7 @@ void AcquisitionEngine::adoptRecorded(Capture &capture, RadarConfig &config, Der
     const RadarConfig &recorded = *capture.context.recordedConfig;
     if (!(recorded == config)) {
         std::lock_guard lock(m_mutex);
+        rememberConfig();
         m_config = recorded;
         id = ++m_configId;
         config = recorded;

@@ -19,6 +19,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace radar::server {
@@ -36,6 +37,12 @@ public:
 
     RadarConfig config() const;
     std::uint32_t configId() const;
+    // The current configuration and its id, read as one consistent pair.
+    std::uint32_t currentConfig(RadarConfig &out) const;
+    // The configuration that had `id`, if it is one of the last kConfigHistory (frames of an
+    // older configuration may still be in the ring or in flight when a client first sees them).
+    bool configById(std::uint32_t id, RadarConfig &out) const;
+    static constexpr std::size_t kConfigHistory = 64;
     // Validates with core's validate(); refused whole with -222/-221 and nothing changes.
     // An accepted change that differs from the current one bumps config_id.
     protocol::ScpiError setConfig(const RadarConfig &config);
@@ -84,6 +91,8 @@ private:
     std::condition_variable m_workCv;
     RadarConfig m_config;
     std::uint32_t m_configId = 1;
+    std::deque<std::pair<std::uint32_t, RadarConfig>> m_configHistory; // newest last, guarded by m_mutex
+    void rememberConfig(); // with m_mutex held
     bool m_continuous = false;
     std::uint64_t m_nextSeq = 1;
     std::uint64_t m_maxTicket = 0;

@@ -269,6 +269,29 @@ ScpiError CommandHandler::changeConfig(const std::function<ScpiError(RadarConfig
     return m_engine.setConfig(next);
 }
 
+// CONFigure:ALL? and CONFigure:DERived? answer the current configuration, or with a config_id
+// (extension) the one that had that id: a recorder that first sees a frame of configuration 7
+// after the radar moved on to 8 can still store what 7 was, instead of losing the frame.
+ScpiError CommandHandler::configOfQuery(const ProgramUnit &unit, RadarConfig &config, std::uint32_t &id) const
+{
+    if (auto e = protocol::expectCount(unit, 0, 1); e.failed())
+        return e;
+    if (unit.params.empty()) {
+        id = m_engine.currentConfig(config);
+        return {};
+    }
+    std::uint64_t wanted = 0;
+    if (auto e = protocol::readUnsigned64(unit.params[0], "config_id", wanted); e.failed())
+        return e;
+    if (wanted > 0xFFFFFFFFu || !m_engine.configById(static_cast<std::uint32_t>(wanted), config))
+        return {protocol::code::DataOutOfRange,
+                "config_id " + std::to_string(wanted) + " is not held; allowed: the current one (" +
+                    std::to_string(m_engine.configId()) + ") or one of the " +
+                    std::to_string(AcquisitionEngine::kConfigHistory) + " before it"};
+    id = static_cast<std::uint32_t>(wanted);
+    return {};
+}
+
 // CONFigure:ALL <json>: several settings in one change (one validation, one config_id), keys as
 // CONFigure:ALL? names them; keys left out keep their value.
 ScpiError CommandHandler::setAll(const ProgramUnit &u)
@@ -404,21 +427,19 @@ void CommandHandler::addConfig()
             });
         }, Guard::Config);
     add("CONFigure:ALL", [this](Connection &c, const ProgramUnit &u) {
-            if (auto e = protocol::expectCount(u, 0); e.failed())
-                return e;
             RadarConfig cfg;
-            std::uint32_t id;
-            do { // config and id as one consistent pair
-                id = m_engine.configId();
-                cfg = m_engine.config();
-            } while (id != m_engine.configId());
+            std::uint32_t id = 0;
+            if (auto e = configOfQuery(u, cfg, id); e.failed())
+                return e;
             c.sendLine(toJson(cfg, id).dump());
             return ScpiError{};
         }, [this](Connection &, const ProgramUnit &u) { return setAll(u); }, Guard::Config);
     add("CONFigure:DERived", [this](Connection &c, const ProgramUnit &u) {
-            if (auto e = protocol::expectCount(u, 0); e.failed())
+            RadarConfig cfg;
+            std::uint32_t id = 0;
+            if (auto e = configOfQuery(u, cfg, id); e.failed())
                 return e;
-            c.sendLine(toJson(derive(m_engine.config())).dump());
+            c.sendLine(toJson(derive(cfg)).dump());
             return ScpiError{};
         }, nullptr);
 }

@@ -59,6 +59,7 @@ private:
     void addSimulation();
 
     protocol::ScpiError setAll(const protocol::ProgramUnit &unit);
+    protocol::ScpiError configOfQuery(const protocol::ProgramUnit &unit, RadarConfig &config, std::uint32_t &id) const;
     protocol::ScpiError changeConfig(const std::function<protocol::ScpiError(RadarConfig &)> &change);
     protocol::ScpiError startFetch(Connection &conn, const protocol::ProgramUnit &unit, FrameData data);
     protocol::ScpiError startMeasure(Connection &conn, const protocol::ProgramUnit &unit, FrameData data);

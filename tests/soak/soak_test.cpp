@@ -68,18 +68,37 @@ double timeOfFrames(const std::vector<Sample> &samples, std::uint64_t frames)
 // A scene of 200 corner reflectors behind 20 glass walls: it makes each simulated acquisition
 // cost enough that --fast gives some 2000 frames/s on a free core (12000 with the default scene),
 // a rate the readers can follow on a busy 2-core machine and the recorder can store.
+// A number of tenths as JSON text ("-4.3"), without the locale that std::to_string(double) uses.
+std::string tenths(int t)
+{
+    std::string s = t < 0 ? "-" : "";
+    s += std::to_string(std::abs(t) / 10);
+    s += '.';
+    s += std::to_string(std::abs(t) % 10);
+    return s;
+}
+
 std::string heavyScene()
 {
-    std::string reflectors, walls;
+    std::string scene = R"({"format":"radar-scene/1","name":"soak","seed":5,"reflectors":[)";
     for (int i = 0; i < 200; ++i) {
-        reflectors += (i ? "," : "") + std::string("{\"position\":[") + std::to_string(3 + (i % 20) * 0.5) + "," +
-                      std::to_string(-5 + (i / 20) * 0.7) + ",1.0],\"rcs_dbsm\":-10}";
+        scene += i ? ",{\"position\":[" : "{\"position\":[";
+        scene += tenths(30 + (i % 20) * 5);
+        scene += ',';
+        scene += tenths(-50 + (i / 20) * 7);
+        scene += ",1.0],\"rcs_dbsm\":-10}";
     }
+    scene += R"(],"walls":[)";
     for (int i = 0; i < 20; ++i) {
-        walls += (i ? "," : "") + std::string("{\"from\":[") + std::to_string(2 + i) + ",-8],\"to\":[" + std::to_string(2 + i) +
-                 ",8],\"material\":\"glass\",\"height\":[0,3]}";
+        const std::string x = std::to_string(2 + i);
+        scene += i ? ",{\"from\":[" : "{\"from\":[";
+        scene += x;
+        scene += ",-8],\"to\":[";
+        scene += x;
+        scene += ",8],\"material\":\"glass\",\"height\":[0,3]}";
     }
-    return R"({"format":"radar-scene/1","name":"soak","seed":5,"reflectors":[)" + reflectors + R"(],"walls":[)" + walls + "]}";
+    scene += "]}";
+    return scene;
 }
 
 std::vector<std::unique_ptr<SoakClient>> makeClients(const std::string &address)

@@ -12,7 +12,11 @@ namespace radar::soak {
 std::string scpiBlock(const std::string &text)
 {
     const std::string length = std::to_string(text.size());
-    return "#" + std::to_string(length.size()) + length + text;
+    std::string block = "#";
+    block += std::to_string(length.size());
+    block += length;
+    block += text;
+    return block;
 }
 
 namespace {
