@@ -392,18 +392,7 @@ void ask(RadarClient &c, const QString &query, QueryOutcome &out)
 
 TEST_F(ClientTest, MalformedBlocksDropTheConnectionWithTheReasonAndReconnect)
 {
-    struct Case {
-        std::string reply, says;
-    };
-    const std::string ok = "0,\"No error\"\n";
-    const std::vector<Case> cases{
-        {"#9999999999\n" + ok, "block of 999999999 bytes"},
-        {"#71000000" + ok, "no answer is larger than"},
-        {"#0\n" + ok, "indefinite-length"},
-        {"#-5\n" + ok, "malformed block header"},
-        {"#3ab\n" + ok, "not a decimal number"},
-        {"#15abcdefgh\n" + ok, "not followed by LF"},
-    };
+    const std::vector<MalformedBlock> cases = malformedBlocks();
     for (const auto &k : cases) {
         FakeAnswerServer server(scripted(k.reply));
         RadarClient c;

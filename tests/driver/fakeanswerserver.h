@@ -49,4 +49,22 @@ private:
     std::thread m_thread;
 };
 
+// Malformed block answers a broken server might send to a frame query, each followed by the
+// SYST:ERR? line, with a phrase the client's error must contain. Both clients are tested on it.
+struct MalformedBlock {
+    std::string reply, says;
+};
+inline std::vector<MalformedBlock> malformedBlocks()
+{
+    const std::string ok = "0,\"No error\"\n";
+    return {
+        {"#9999999999\n" + ok, "block of 999999999 bytes"},
+        {"#71000000" + ok, "no answer is larger than"},
+        {"#0\n" + ok, "indefinite-length"},
+        {"#-5\n" + ok, "malformed block header"},
+        {"#3ab\n" + ok, "not a decimal number"},
+        {"#15abcdefgh\n" + ok, "not followed by LF"},
+    };
+}
+
 } // namespace radar::test

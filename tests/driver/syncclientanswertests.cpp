@@ -10,6 +10,8 @@
 
 using radar::client::SyncClient;
 using radar::test::FakeAnswerServer;
+using radar::test::MalformedBlock;
+using radar::test::malformedBlocks;
 
 namespace {
 
@@ -51,18 +53,7 @@ Outcome askFrame(const std::string &reply, bool close = false)
 
 TEST(SyncClientAnswers, MalformedBlocksFailTheCallAndDropTheConnection)
 {
-    struct Case {
-        std::string reply, says;
-    };
-    const std::string ok = "0,\"No error\"\n";
-    const std::vector<Case> cases{
-        {"#9999999999\n" + ok, "block of 999999999 bytes"},
-        {"#71000000" + ok, "no answer is larger than"},
-        {"#0\n" + ok, "indefinite-length"},
-        {"#-5\n" + ok, "malformed block header"},
-        {"#3ab\n" + ok, "not a decimal number"},
-        {"#15abcdefgh\n" + ok, "not followed by LF"},
-    };
+    const std::vector<MalformedBlock> cases = malformedBlocks();
     for (const auto &c : cases) {
         Outcome o = askFrame(c.reply);
         EXPECT_FALSE(o.ok) << c.reply;
