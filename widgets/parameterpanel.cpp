@@ -10,6 +10,7 @@
 #include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QSignalBlocker>
 #include <QSpinBox>
@@ -193,8 +194,11 @@ QWidget *ParameterPanel::buildDetector()
     m_pfa = new QLineEdit(this);
     m_pfa->setToolTip(tr("False-alarm probability of the CFAR, e.g. 1e-4"));
     connect(m_pfa, &QLineEdit::textEdited, this, [this](const QString &text) {
+        // The user's locale first ("1,5e-4" in Czech), then the C form that tooltips and files use.
         bool ok = false;
-        const double v = text.trimmed().toDouble(&ok);
+        double v = QLocale().toDouble(text.trimmed(), &ok);
+        if (!ok)
+            v = text.trimmed().toDouble(&ok);
         if (!ok) {
             m_parseErrors.insert("pfa", tr("false-alarm probability \"%1\" is not a number; use e.g. 1e-4").arg(text));
             modelChanged();

@@ -5,6 +5,7 @@
 
 #include <QComboBox>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -143,4 +144,23 @@ TEST(ConnectionPanel, BadAddressIsReportedAndNothingIsRequested)
         if (b->text() == "Connect")
             b->click();
     EXPECT_EQ(spy.count(), 1);
+}
+
+TEST(ParameterPanel, FalseAlarmProbabilityTakesTheUsersDecimalCommaAndTheCForm)
+{
+    const QLocale saved;
+    QLocale::setDefault(QLocale(QLocale::Czech, QLocale::CzechRepublic));
+    {
+        ParameterPanel panel;
+        auto *pfa = qobject_cast<QLineEdit *>(panel.fieldWidget("pfa"));
+        ASSERT_NE(pfa, nullptr);
+        pfa->selectAll();
+        QTest::keyClicks(pfa, "1,5e-4");
+        EXPECT_FALSE(panel.errorText().contains("not a number")) << panel.errorText().toStdString();
+        EXPECT_DOUBLE_EQ(panel.model()->config().detector.falseAlarmProbability, 1.5e-4);
+        pfa->selectAll();
+        QTest::keyClicks(pfa, "2.5e-4");
+        EXPECT_DOUBLE_EQ(panel.model()->config().detector.falseAlarmProbability, 2.5e-4);
+    }
+    QLocale::setDefault(saved);
 }
