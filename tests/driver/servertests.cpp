@@ -157,7 +157,7 @@ TEST(Server, InvalidChangeIsRefusedWholeAndNamesTheRule)
     EXPECT_EQ(cmdCode(c, "CONF:PRES FAST"), -224);
     EXPECT_EQ(cmdCode(c, "CONF:DDS:SLOP"), -109);
     EXPECT_EQ(cmdCode(c, "CONF:DDS:SLOP 1,2"), -108);
-    EXPECT_EQ(queryCode(c, "CONF:ALL? 1"), -108);
+    EXPECT_EQ(queryCode(c, "CONF:ALL? 1,2"), -108); // one optional config_id at most (extension)
     EXPECT_EQ(q(c, "CONF:ALL?"), all) << "nothing changed";
 }
 
