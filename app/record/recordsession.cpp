@@ -46,8 +46,10 @@ void RecordSession::restoreAcquisition()
 bool RecordSession::recordConfig(std::uint32_t configId)
 {
     std::string all, derived, error;
-    const std::string id = " " + std::to_string(configId);
-    const bool byId = m_client.query("CONF:ALL?" + id, all, error) && m_client.query("CONF:DER?" + id, derived, error);
+    std::string allById = "CONF:ALL? ", derivedById = "CONF:DER? ";
+    allById += std::to_string(configId);
+    derivedById += std::to_string(configId);
+    const bool byId = m_client.query(allById, all, error) && m_client.query(derivedById, derived, error);
     if (!byId && !m_client.isConnected())
         return fail("lost the server: " + error);
     if (!byId && (!m_client.query("CONF:ALL?", all, error) || !m_client.query("CONF:DER?", derived, error)))
@@ -59,8 +61,10 @@ bool RecordSession::recordConfig(std::uint32_t configId)
     if (!json.is_object() || !json.contains("config_id") || !json["config_id"].is_number_unsigned() ||
         json["config_id"].get<std::uint64_t>() > 0xFFFFFFFFu)
         return fail("the server's CONF:ALL? answer has no config_id: " + all.substr(0, 80));
-    if (!m_recorder.addConfig(json["config_id"].get<std::uint32_t>(), all, derived))
-        return fail(m_recorder.lastError());
+    const std::uint32_t id = json["config_id"].get<std::uint32_t>();
+    if (!m_queue->pushConfig(id, all, derived))
+        return fail(m_queue->error());
+    m_configs.insert(id);
     return true;
 }
 
@@ -126,11 +130,13 @@ bool RecordSession::handle(Frame &&frame, const RecordLimits &limits)
         return true; // a duplicate from a request sent before a gap showed (or a server restart)
     if (limits.frames && m_received >= limits.frames)
         return true;
-    if (!m_recorder.hasConfig(frame.configId)) {
+    // The session's own list, not the recorder's: asking the recorder waits for its lock, which
+    // a commit holds for as long as the disk takes.
+    if (!m_configs.count(frame.configId)) {
         std::vector<Frame> later;
         if (!drain(&later) || !recordConfig(frame.configId))
             return false;
-        if (m_recorder.hasConfig(frame.configId))
+        if (m_configs.count(frame.configId))
             later.insert(later.begin(), std::move(frame));
         for (Frame &f : later)
             if (!handle(std::move(f), limits))

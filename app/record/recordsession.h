@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,7 @@ private:
     recording::Recorder &m_recorder;
     const std::atomic<bool> &m_stop;
     recording::FrameWriterQueue *m_queue = nullptr;
+    std::set<std::uint32_t> m_configs; // config_ids handed to the queue
     std::function<void(std::uint64_t, std::uint64_t, double)> m_progress;
     std::string m_error;
     std::string m_header = "FETC:IF?";

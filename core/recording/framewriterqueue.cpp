@@ -19,6 +19,28 @@ std::size_t FrameWriterQueue::frameBytes(const Frame &frame)
            frame.spectrumDb.capacity() * sizeof(float);
 }
 
+std::size_t FrameWriterQueue::entryBytes(const Entry &entry)
+{
+    return entry.config ? sizeof(Entry) + entry.config->json.capacity() + entry.config->derivedJson.capacity()
+                        : frameBytes(entry.frame);
+}
+
+bool FrameWriterQueue::pushConfig(std::uint32_t configId, std::string json, std::string derivedJson)
+{
+    Entry entry{Frame{}, PendingConfig{configId, std::move(json), std::move(derivedJson)}};
+    {
+        std::lock_guard lock(m_mutex);
+        if (m_failed || m_stop)
+            return false;
+        // Never dropped: the frames after it need it. A configuration is a few hundred bytes.
+        m_bytes += entryBytes(entry);
+        m_peakBytes = std::max(m_peakBytes, m_bytes);
+        m_frames.push_back(std::move(entry));
+    }
+    m_ready.notify_one();
+    return true;
+}
+
 bool FrameWriterQueue::push(Frame frame)
 {
     const std::size_t bytes = frameBytes(frame);
@@ -37,7 +59,7 @@ bool FrameWriterQueue::push(Frame frame)
         m_trailingLast.reset();
         m_bytes += bytes;
         m_peakBytes = std::max(m_peakBytes, m_bytes);
-        m_frames.push_back(std::move(frame));
+        m_frames.push_back(Entry{std::move(frame), std::nullopt});
     }
     m_ready.notify_one();
     return true;
@@ -50,15 +72,21 @@ void FrameWriterQueue::run()
         m_ready.wait(lock, [this] { return m_stop || !m_frames.empty(); });
         if (m_frames.empty() && m_stop)
             break;
-        Frame frame = std::move(m_frames.front());
+        Entry entry = std::move(m_frames.front());
         m_frames.pop_front();
-        m_bytes -= frameBytes(frame);
+        m_bytes -= entryBytes(entry);
         m_busy = true;
         lock.unlock();
-        const bool ok = m_recorder.writeFrame(frame);
+        const bool ok = entry.config ? m_recorder.addConfig(entry.config->configId, entry.config->json, entry.config->derivedJson)
+                                     : m_recorder.writeFrame(entry.frame);
         lock.lock();
         m_busy = false;
-        if (!ok && m_recorder.failed()) {
+        if (!ok && entry.config) {
+            m_failed = true; // the frames after it could not be recorded
+            m_error = m_recorder.lastError();
+            m_frames.clear();
+            m_bytes = 0;
+        } else if (!ok && m_recorder.failed()) {
             m_failed = true;
             m_error = m_recorder.error();
             m_frames.clear();

@@ -37,6 +37,11 @@ public:
     // false once writing has failed (error() says why); a full queue drops the frame, not false.
     // Frames are expected in increasing seq, as the recorder wants them.
     bool push(Frame frame);
+    // Queues a configuration, written before every frame pushed after it, so the caller never
+    // touches the database: a commit holds the recorder for as long as the disk takes (seconds
+    // on a busy one), and a fetch loop waiting that long falls behind the server's ring.
+    // false once writing has failed; a configuration the recorder refuses fails the queue.
+    bool pushConfig(std::uint32_t configId, std::string json, std::string derivedJson);
     // Waits until every queued frame is written, records trailing drops as a gap and stops the
     // thread. Idempotent.
     bool finish();
@@ -54,14 +59,23 @@ public:
     std::string error() const;
 
 private:
+    struct PendingConfig {
+        std::uint32_t configId = 0;
+        std::string json, derivedJson;
+    };
+    struct Entry {
+        Frame frame;
+        std::optional<PendingConfig> config; // set: this entry is a configuration, not a frame
+    };
     void run();
     void recordTrailingDrops();
+    static std::size_t entryBytes(const Entry &entry);
 
     Recorder &m_recorder;
     std::size_t m_capacity;
     mutable std::mutex m_mutex;
     std::condition_variable m_ready;
-    std::deque<Frame> m_frames;
+    std::deque<Entry> m_frames;
     std::size_t m_bytes = 0, m_peakBytes = 0;
     bool m_stop = false, m_failed = false, m_busy = false;
     std::string m_error;

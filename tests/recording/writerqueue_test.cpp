@@ -163,3 +163,54 @@ TEST(RecordingWriterQueue, WriterThatKeepsUpLosesNothing)
     EXPECT_EQ(recordedSeqs(path, missed).size(), 300u);
     EXPECT_EQ(missed, 0u);
 }
+
+// A configuration goes through the queue too, ahead of its frames: the fetch loop hands it over
+// and goes on at once even while a commit (here: another connection's lock) holds the file.
+TEST(RecordingWriterQueue, AConfigurationIsQueuedAheadOfItsFramesWithoutWaitingForTheDisk)
+{
+    ScratchDir dir;
+    const std::string path = dir.file("config.radrec");
+    Recorder rec;
+    ASSERT_TRUE(rec.create(path, SessionInfo{}));
+    ASSERT_TRUE(rec.addConfig(1, configJson(RadarConfig{}, 1), derivedJson(RadarConfig{})));
+    ASSERT_TRUE(rec.commit());
+    RadarConfig second;
+    second.processing.padding = 2;
+    {
+        FrameWriterQueue queue(rec);
+        WriteLock lock(path);
+        ASSERT_TRUE(lock.ok) << lock.why;
+        ASSERT_TRUE(queue.push(makeIfFrame(0, 1)));
+        ASSERT_TRUE(queue.pushConfig(2, configJson(second, 2), derivedJson(second)));
+        for (std::uint64_t seq = 1; seq < 50; ++seq)
+            ASSERT_TRUE(queue.push(makeIfFrame(seq, 2)));
+        // Not rec.hasConfig(): the recorder's lock is the writer's, held while the disk is busy.
+        EXPECT_GT(queue.queued(), 40u) << "the writer was never held up: the test proves nothing";
+        lock.release();
+        ASSERT_TRUE(queue.finish()) << queue.error();
+        EXPECT_EQ(queue.dropped(), 0u);
+        EXPECT_EQ(queue.rejected(), 0u) << queue.error();
+    }
+    ASSERT_TRUE(rec.close()) << rec.error();
+    std::uint64_t missed = 0;
+    EXPECT_EQ(recordedSeqs(path, missed).size(), 50u);
+    EXPECT_EQ(missed, 0u);
+    RecordingReader reader;
+    std::string error;
+    ASSERT_TRUE(reader.open(path, error)) << error;
+    ASSERT_EQ(reader.configs().size(), 2u);
+    EXPECT_EQ(reader.configs().back().configId, 2u);
+}
+
+TEST(RecordingWriterQueue, AConfigurationTheRecorderRefusesFailsTheQueueWithTheReason)
+{
+    ScratchDir dir;
+    const std::string path = dir.file("badconfig.radrec");
+    Recorder rec;
+    ASSERT_TRUE(rec.create(path, SessionInfo{}));
+    FrameWriterQueue queue(rec);
+    ASSERT_TRUE(queue.pushConfig(1, "not json", derivedJson(RadarConfig{})));
+    EXPECT_FALSE(queue.finish());
+    EXPECT_NE(queue.error().find("config_id 1"), std::string::npos) << queue.error();
+    EXPECT_FALSE(queue.push(makeIfFrame(0, 1)));
+}
