@@ -49,7 +49,7 @@ done < <(list_files | grep -vE '^(build[^/]*/|scripts/check-paths\.sh$|tests/rep
 
 cd "$root" || exit 1
 # Relative paths that climb ("../x"): fine only when, resolved from the file's own folder, they
-# stay inside the tree and exist there ("docs/../shared" is the tree's shared/, which is not).
+# stay inside the tree and exist there ("docs/../spec" would be the tree's spec/, which does not exist).
 while IFS=: read -r file line match; do
   [ -n "$match" ] || continue
   target=$(realpath -m "$(dirname "$root/$file")/$match")

@@ -28,10 +28,10 @@ expect() { # expect pass|fail FILE CONTENT
 }
 
 expect pass "" ""
-expect fail docs/contract.md 'The contract is `../shared/spec/protocol.md`.'
+expect fail docs/contract.md 'The contract is `../workshop/spec/protocol.md`.'
 expect fail docs/deep.md 'See ../../outside/file.txt'
-expect fail tests/CMakeLists.txt 'add_compile_definitions(DIR="${PROJECT_SOURCE_DIR}/../shared")'
-expect fail app/y.cpp 'const char *scene = RADAR_SOURCE_DIR "/../shared/scenes/a.json";'
+expect fail tests/CMakeLists.txt 'add_compile_definitions(DIR="${PROJECT_SOURCE_DIR}/../workshop")'
+expect fail app/y.cpp 'const char *scene = RADAR_SOURCE_DIR "/../workshop/scenes/a.json";'
 expect fail scripts/run.sh 'cp /work/main/x /tmp/'
 expect fail app/z.h '// the programs (shared/spec/cli.md)'
 expect fail docs/missing.md 'See [nothing](../resources/scenes/missing.json).'
