@@ -47,7 +47,7 @@ add_subdirectory(core)
 # RADAR_SKIP_PARTS leaves parts out of a build (e.g. "core/sim;driver"), for working on one
 # part while another is mid-change.
 set(RADAR_SKIP_PARTS "" CACHE STRING "Parts of the tree to leave out of this build")
-foreach(part core/sim core/recording core/mapping driver widgets app bench tests)
+foreach(part core/characterization core/sim core/recording core/mapping driver widgets app bench tests)
   if(part IN_LIST RADAR_SKIP_PARTS)
     continue()
   endif()

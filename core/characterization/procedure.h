@@ -14,8 +14,9 @@
 //   // GUI host: call step() whenever the instrument has news (a signal) or on a short timer;
 //   // each call polls the outstanding request and, once it is done, issues the next.
 //   nlohmann::json report = beam.reportJson("run.rlr");
-// pause() takes effect between requests (the outstanding one finishes first, its data kept);
-// resume() goes on with the next request. abort() cancels the outstanding request (Aborted).
+// pause() cancels the outstanding request (Instrument::cancel) and resume() issues it again, so
+// a step's frames are always collected whole after the pause and a move is merely repeated;
+// finished steps are never touched. abort() cancels the outstanding request (Aborted).
 // A Lost or Failed reply, a Cancelled hand step, or a target that cannot be found ends the run
 // in Failed with failureReason(). In every final state the steps measured so far stay, and
 // report()/reportJson() analyse just those.

@@ -35,12 +35,14 @@ protected:
     std::string runAnnotation() const override;
 
 private:
-    void planPlacement(int index, std::vector<Request> &moves) const;
+    void planPlacement(int index, std::vector<Request> &moves);
     void planHand(int index, std::vector<Request> &moves) const;
 
     std::vector<double> m_trueRanges;
     std::vector<double> m_typed;   // NaN unless the hand step's answer gave a number
     bool m_useStage = false;
+    double m_stageM = 0;      // where the stage is (or goes) for the step being planned
+    double m_lastStageM = 0;  // where it was at the last measured step
     RangeRun m_run;
 };
 

@@ -1,0 +1,26 @@
+#pragma once
+// Visibility analysis (thesis 6.2.2): the surface's echo at each angle, relative to the
+// strongest; the full width at half power (-3 dB) around the strongest, interpolated between
+// angles; the diffuse floor, the mean level (in dB) of the angles more than that full width
+// away from the strongest, i.e. beyond twice the half-power angle.
+
+#include "reports.h"
+#include "spectrumreading.h"
+#include "stepannotation.h"
+
+#include <vector>
+
+namespace radar::characterization {
+
+// The echo of a surface `distanceM` away: the power of the mean spectrum summed over the band's
+// bins from half to twice the distance, in dB. Seen obliquely a rough surface's echo spreads
+// over every range the beam lights, so a peak bin would undercount it.
+double surfaceEchoDb(const std::vector<Frame> &frames, const SpectrumGeometry &g, double distanceM);
+
+// From levels at increasing angles (any reference): the report's angles, width and floor.
+void analyseVisibilityLevels(const std::vector<double> &anglesDeg, const std::vector<double> &levelsDb,
+                             VisibilityReport &report);
+
+VisibilityReport analyseVisibility(const VisibilityRun &run);
+
+} // namespace radar::characterization
