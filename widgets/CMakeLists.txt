@@ -14,6 +14,13 @@ add_library(radar_widgets STATIC
   devicespanel.cpp
   fielderrortext.cpp
   livedata.cpp
+  mapcolors.cpp
+  mappainter.cpp
+  maptilecache.cpp
+  mapview.cpp
+  mapviewmodel.cpp
+  mapviewport.cpp
+  snapshotsource.cpp
   parametermodel.cpp
   parameterpanel.cpp
   presetstore.cpp
@@ -24,6 +31,6 @@ add_library(radar_widgets STATIC
 add_library(radar::widgets ALIAS radar_widgets)
 target_include_directories(radar_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radar_widgets
-  PUBLIC radar_core Qt6::Core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
+  PUBLIC radar_core radar_mapping Qt6::Core Qt6::Gui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6
   PRIVATE nlohmann_json::nlohmann_json)
 radar_set_warnings(radar_widgets)

@@ -25,7 +25,7 @@ std::string_view toString(Algorithm a) { return a == Algorithm::Radar ? "radar" 
 
 Mapper::Mapper(const MappingParams &params, unsigned gridLayers, float initialOccupancy)
     : m_params(params), m_grid(params.resolutionM, params.tileCells, gridLayers, initialOccupancy),
-      m_interpreter(params, gridLayers != MapGrid::All)
+      m_interpreter(params, gridLayers != MapGrid::All), m_tiles(m_grid.tileCells())
 {
 }
 
@@ -72,12 +72,28 @@ bool Mapper::integrate(const Measurement &m, std::string &error)
         return false;
     }
     m_grid.ensure(box);
+    m_tiles.follow(m_grid);
     if (m_interpreter.entries() > 0)
         update(m_interpreter, beam);
+    m_tiles.mark(box, m_version.load() + 1);
     m_trajectory.push_back(p);
     ++m_count;
     ++m_version;
     return true;
+}
+
+MapChanges Mapper::changesSince(std::uint64_t version) const
+{
+    std::lock_guard lock(m_mutex);
+    return m_tiles.since(version, m_version.load());
+}
+
+std::vector<SensorPose> Mapper::trajectory(std::size_t first) const
+{
+    std::lock_guard lock(m_mutex);
+    if (first >= m_trajectory.size())
+        return {};
+    return {m_trajectory.begin() + static_cast<std::ptrdiff_t>(first), m_trajectory.end()};
 }
 
 MapSnapshot Mapper::snapshot(unsigned layers) const

@@ -10,6 +10,7 @@
 #include "mapsnapshot.h"
 #include "measurement.h"
 #include "profileinterpreter.h"
+#include "tilelog.h"
 
 #include <atomic>
 #include <memory>
@@ -41,6 +42,11 @@ public:
     MapSnapshot snapshot(unsigned layers, const CellBox &region) const;
     std::uint64_t measurementCount() const { return m_count.load(); }
     std::uint64_t version() const { return m_version.load(); } // cheap change check for a live view
+    // The tiles changed after a reader's `version` (0: everything mapped so far), so a live view
+    // copies and redraws only those.
+    MapChanges changesSince(std::uint64_t version) const;
+    // The integrated poses from index `first` on: a live view's trail grows without copying it all.
+    std::vector<SensorPose> trajectory(std::size_t first) const;
     const MappingParams &params() const { return m_params; }
     std::size_t bytesPerCell() const { return m_grid.bytesPerCell(); }
     std::size_t cellCount() const;
@@ -72,6 +78,7 @@ private:
     mutable std::mutex m_mutex;
     ProfileInterpreter m_interpreter;
     std::vector<SensorPose> m_trajectory;
+    TileLog m_tiles;
     std::atomic<std::uint64_t> m_count{0};
     std::atomic<std::uint64_t> m_version{0};
 };

@@ -104,6 +104,24 @@ bool writeRosMap(const MapSnapshot &s, const std::string &prefix, std::string &e
     return writeBytes(prefix + ".yaml", yaml.data(), yaml.size(), error);
 }
 
+CellRgb occupancyColour(float pIn, bool observed)
+{
+    if (!observed)
+        return {150, 150, 150};
+    const double p = pIn, base[3] = {222, 205, 170};
+    std::uint8_t c[3];
+    if (p < 0.5) {
+        const double t = std::min(1.0, (0.5 - p) / 0.5);
+        for (int ch = 0; ch < 3; ++ch)
+            c[ch] = mix(base[ch], 255, t);
+    } else {
+        const double t = std::min(1.0, (p - 0.5) / 0.5);
+        for (int ch = 0; ch < 3; ++ch)
+            c[ch] = mix(base[ch], 0, std::sqrt(t));
+    }
+    return {c[0], c[1], c[2]};
+}
+
 RgbImage renderImage(const MapSnapshot &s, const ImageOptions &o)
 {
     const int k = std::max(1, o.scale);
@@ -111,24 +129,11 @@ RgbImage renderImage(const MapSnapshot &s, const ImageOptions &o)
     for (int row = 0; row < s.height; ++row)
         for (int col = 0; col < s.width; ++col) {
             const std::size_t i = s.index(col, row);
-            std::uint8_t c[3] = {150, 150, 150};
-            const double p = s.occupancy.empty() ? 0.5 : s.occupancy[i];
-            if (s.observed(i)) {
-                const double base[3] = {222, 205, 170};
-                if (p < 0.5) {
-                    const double t = std::min(1.0, (0.5 - p) / 0.5);
-                    for (int ch = 0; ch < 3; ++ch)
-                        c[ch] = mix(base[ch], 255, t);
-                } else {
-                    const double t = std::min(1.0, (p - 0.5) / 0.5);
-                    for (int ch = 0; ch < 3; ++ch)
-                        c[ch] = mix(base[ch], 0, std::sqrt(t));
-                }
-            }
+            const CellRgb c = occupancyColour(s.occupancy.empty() ? 0.5f : s.occupancy[i], s.observed(i));
             const int y = (s.height - 1 - row) * k;
             for (int dy = 0; dy < k; ++dy)
                 for (int dx = 0; dx < k; ++dx)
-                    img.set(col * k + dx, y + dy, c[0], c[1], c[2]);
+                    img.set(col * k + dx, y + dy, c.r, c.g, c.b);
         }
     auto px = [&](double x) { return static_cast<int>(std::floor((x / s.resolution - s.originX) * k)); };
     auto py = [&](double y) { return s.height * k - 1 - static_cast<int>(std::floor((y / s.resolution - s.originY) * k)); };

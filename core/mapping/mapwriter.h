@@ -29,6 +29,13 @@ struct ImageOptions {
     bool trajectory = true;    // draw the sensor's path
     bool normals = false;      // draw the estimated normals of occupied cells
 };
+// One cell's colour in the PNG (and in the workbench's live map view, which builds its lookup
+// table from this so that both agree): see renderImage.
+struct CellRgb {
+    std::uint8_t r = 0, g = 0, b = 0;
+};
+CellRgb occupancyColour(float p, bool observed);
+
 // Colours: unknown grey; free from beige (little confidence) to white (scanned from all
 // directions); occupied from beige to black with p(O); trajectory blue; normals red.
 RgbImage renderImage(const MapSnapshot &s, const ImageOptions &options = {});
