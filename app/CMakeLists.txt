@@ -1,7 +1,7 @@
 # The programs. Each lives in its own folder with its own target:
 #   workbench/ radar-workbench (Qt GUI)     record/ radar-record     export/ radar-export
-#   map/       radar-map
-foreach(program record export map)
+#   map/       radar-map                characterize/ radar-characterize
+foreach(program record export map characterize)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${program}/CMakeLists.txt)
     add_subdirectory(${program})
   endif()

@@ -318,7 +318,18 @@ void CommandHandler::addSimulation()
                 return ScpiError{};
             });
         }, Guard::Simulation);
-    add("SIMulation:SENSor", nullptr, [this](Connection &, const ProgramUnit &u) {
+    add("SIMulation:SENSor", [this](Connection &c, const ProgramUnit &u) {
+            if (auto e = needSimulation(); e.failed())
+                return e;
+            if (auto e = protocol::expectCount(u, 0); e.failed())
+                return e;
+            // ext: where the sensor stands, so a client can place it relative to its start.
+            const auto s = m_engine.backend().simulation()->sensor();
+            c.sendLine(s ? shortestText((*s)[0]) + "," + shortestText((*s)[1]) + "," + shortestText((*s)[2]) + "," +
+                               shortestText((*s)[3])
+                         : std::string("NAN,NAN,NAN,NAN"));
+            return ScpiError{};
+        }, [this](Connection &, const ProgramUnit &u) {
             if (auto e = needSimulation(); e.failed())
                 return e;
             std::vector<double> v;

@@ -197,6 +197,13 @@ void SimBackend::setSensor(double x, double y, double z, double headingDeg)
     m_controls->base.headingDeg = headingDeg;
 }
 
+std::optional<std::array<double, 4>> SimBackend::sensor() const
+{
+    std::lock_guard lock(m_stateMutex);
+    const sim::SensorState &b = m_controls->base;
+    return std::array<double, 4>{b.x, b.y, b.z, b.headingDeg};
+}
+
 bool SimBackend::setSample(const std::optional<std::string> &material, std::string &error)
 {
     std::lock_guard lock(m_stateMutex);
@@ -346,6 +353,11 @@ std::string SimBackend::sceneName() const
 }
 
 void SimBackend::setSensor(double, double, double, double) {}
+
+std::optional<std::array<double, 4>> SimBackend::sensor() const
+{
+    return std::nullopt; // the tone fallback has no sensor pose
+}
 
 bool SimBackend::setSample(const std::optional<std::string> &material, std::string &)
 {

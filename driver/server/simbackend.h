@@ -35,6 +35,7 @@ public:
     bool setSceneText(const std::string &json, std::string &error) override;
     std::string sceneName() const override;
     void setSensor(double x, double y, double z, double headingDeg) override;
+    std::optional<std::array<double, 4>> sensor() const override;
     bool setSample(const std::optional<std::string> &material, std::string &error) override;
     bool setDrive(bool on, double nowS, std::string &error) override;
     bool drive() const override;

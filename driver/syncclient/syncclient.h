@@ -33,6 +33,9 @@ public:
     bool queryFrame(const std::string &line, radar::Frame &frame, std::string &error);
     void close();
     bool isConnected() const { return m_fd >= 0; }
+    // How long one answer may take; a motion wait (*OPC?) may need longer than the default.
+    int timeoutMs() const { return m_timeoutMs; }
+    void setTimeoutMs(int timeoutMs) { m_timeoutMs = timeoutMs > 0 ? timeoutMs : m_timeoutMs; }
 
     // Low level, for pipelining: send a raw line (LF added) and read one response (a text line
     // without LF, or a block's bytes with isBlock set). `kind` is what the query answers: with

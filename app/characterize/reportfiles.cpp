@@ -1,0 +1,52 @@
+#include "reportfiles.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace radar::characterize {
+
+bool writeFileAtomically(const std::string &path, const std::string &text, std::string &error)
+{
+    const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out << text;
+        out.flush();
+        if (!out) {
+            error = "cannot write " + path + ": " + std::strerror(errno);
+            std::error_code ignored;
+            std::filesystem::remove(temporary, ignored);
+            return false;
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) {
+        error = "cannot write " + path + ": " + ec.message();
+        std::filesystem::remove(temporary, ec);
+        return false;
+    }
+    return true;
+}
+
+bool pdfSupported()
+{
+    return false;
+}
+
+bool writeReportFiles(const CharacterizeOptions &o, const nlohmann::json &report, const std::string &csv,
+                      std::string &error)
+{
+    // Numbers as nlohmann writes them: the shortest text that reads back equal, in any locale.
+    if (!writeFileAtomically(o.out, report.dump(2) + "\n", error))
+        return false;
+    if (!o.csv.empty() && !writeFileAtomically(o.csv, csv, error))
+        return false;
+    return true;
+}
+
+} // namespace radar::characterize
