@@ -430,6 +430,132 @@
     </message>
 </context>
 <context>
+    <name>radar::widgets::MapPainter</name>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>%1 km</source>
+        <translation>%1 km</translation>
+    </message>
+    <message>
+        <source>free - occupied, grey unknown</source>
+        <translation>volné – obsazené, šedá neznámé</translation>
+    </message>
+    <message>
+        <source>p_min 0 - %1</source>
+        <translation>p_min 0–%1</translation>
+    </message>
+    <message>
+        <source>scanned directions 1 - %1</source>
+        <translation>skenované směry 1–%1</translation>
+    </message>
+    <message>
+        <source>normals</source>
+        <translation>normály</translation>
+    </message>
+    <message>
+        <source>normals (zoom in)</source>
+        <translation>normály (přibližte)</translation>
+    </message>
+    <message>
+        <source>trajectory</source>
+        <translation>trajektorie</translation>
+    </message>
+    <message>
+        <source>robot and sensor cone</source>
+        <translation>robot a kužel senzoru</translation>
+    </message>
+    <message>
+        <source>targets of the last frame</source>
+        <translation>cíle posledního snímku</translation>
+    </message>
+    <message>
+        <source>grid %1</source>
+        <translation>mřížka %1</translation>
+    </message>
+</context>
+<context>
+    <name>radar::widgets::MapView</name>
+    <message>
+        <source>Occupancy</source>
+        <translation>Obsazenost</translation>
+    </message>
+    <message>
+        <source>Confidence bound p_min</source>
+        <translation>Mez spolehlivosti p_min</translation>
+    </message>
+    <message>
+        <source>Normals</source>
+        <translation>Normály</translation>
+    </message>
+    <message>
+        <source>Scanned directions</source>
+        <translation>Skenované směry</translation>
+    </message>
+    <message>
+        <source>Trajectory</source>
+        <translation>Trajektorie</translation>
+    </message>
+    <message>
+        <source>Robot and sensor cone</source>
+        <translation>Robot a kužel senzoru</translation>
+    </message>
+    <message>
+        <source>Targets</source>
+        <translation>Cíle</translation>
+    </message>
+    <message>
+        <source>Metric grid</source>
+        <translation>Metrická mřížka</translation>
+    </message>
+    <message>
+        <source>x %1 m, y %2 m</source>
+        <translation>x %1 m, y %2 m</translation>
+    </message>
+    <message>
+        <source>%1: outside the map</source>
+        <translation>%1: mimo mapu</translation>
+    </message>
+    <message>
+        <source>%1: not scanned</source>
+        <translation>%1: nikdy neskenováno</translation>
+    </message>
+    <message>
+        <source>%1: p(O) %2</source>
+        <translation>%1: p(O) %2</translation>
+    </message>
+    <message>
+        <source>, p_min %1</source>
+        <translation>, p_min %1</translation>
+    </message>
+    <message>
+        <source>, normal %1 deg</source>
+        <translation>, normála %1°</translation>
+    </message>
+    <message>
+        <source>, scanned from %1 of %2 directions</source>
+        <translation>, skenováno z %1 směrů z %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the PNG file</source>
+        <translation>%1: soubor PNG nelze zapsat</translation>
+    </message>
+    <message>
+        <source>there is no map to export</source>
+        <translation>není žádná mapa k exportu</translation>
+    </message>
+    <message>
+        <source>No map yet: start a drive, replay a recording or connect to a robot</source>
+        <translation>Zatím žádná mapa: spusťte jízdu, přehrajte záznam nebo se připojte k robotu</translation>
+    </message>
+</context>
+<context>
     <name>radar::widgets::ParameterPanel</name>
     <message>
         <source>&amp;Apply</source>

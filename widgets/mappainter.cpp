@@ -52,7 +52,7 @@ QString MapPainter::lengthText(double m)
 
 int MapPainter::normalStep(double pixelsPerCell)
 {
-    if (pixelsPerCell < 4)
+    if (pixelsPerCell < 2.5)
         return 0;
     return std::max(1, static_cast<int>(std::ceil(16.0 / pixelsPerCell)));
 }

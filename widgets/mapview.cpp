@@ -137,6 +137,7 @@ void MapView::refresh()
 
 void MapView::fitToMap()
 {
+    m_viewport->setSize(size()); // a hidden widget's size changes before its resize event
     const QRectF r = m_model->contentRect();
     if (!r.isEmpty())
         m_viewport->fit(r);

@@ -152,7 +152,7 @@ MapReadout MapViewModel::readoutAt(const QPointF &world) const
     r.pMin = r.hasPMin ? s.pMin[0] : 0;
     r.hasNormal = !s.normalX.empty() && (s.normalX[0] != 0 || s.normalY[0] != 0);
     if (r.hasNormal) {
-        r.normalDeg = std::atan2(s.normalY[0], s.normalX[0]) / kDeg;
+        r.normalDeg = std::atan2(double(s.normalY[0]), double(s.normalX[0])) / kDeg;
         if (r.normalDeg < 0)
             r.normalDeg += 360;
     }

@@ -5,6 +5,10 @@ radar_add_test_suite(widgets_tests
     connectionmodel_test.cpp
     fielderrortext_test.cpp
     livedata_test.cpp
+    mapcolors_test.cpp
+    maptiles_test.cpp
+    mapview_test.cpp
+    mapviewport_test.cpp
     panels_test.cpp
     parametermodel_test.cpp
     plots_test.cpp
