@@ -24,14 +24,27 @@ double halfPowerWidth(const std::vector<double> &anglesDeg, const std::vector<do
 void halfPowerCrossings(const std::vector<double> &anglesDeg, const std::vector<double> &levelsDb, double &leftDeg,
                         double &rightDeg);
 
-// Local maxima outside the main lobe (which reaches from the maximum down to the first local
-// minimum on each side), strongest first, levels relative to the maximum.
+// Local maxima outside the main lobe (which reaches from the maximum past the half-power points
+// down to the first local minimum on each side), strongest first, levels relative to the maximum.
 std::vector<Sidelobe> findSidelobes(const std::vector<double> &anglesDeg, const std::vector<double> &levelsDb);
 
-// Least squares of a parabola in dB (a Gaussian in power) through the main lobe's nodes within
-// `spanDb` of the maximum; ok false with fewer than 3 such nodes or an upward parabola.
+// Least squares of a parabola in dB (a Gaussian in power) through the contiguous nodes around
+// the maximum within `spanDb` of it; ok false with fewer than 3 such nodes or an upward parabola.
 GaussianFit fitGaussianLobe(const std::vector<double> &anglesDeg, const std::vector<double> &levelsDb,
                             double spanDb = 6.0);
+
+// Least squares in power of a specular lobe over a floor, A exp(-4 ln2 ((a - c) / w)^2) + F,
+// to every node: the amplitudes by linear least squares for each (c, w) of a coarse then a fine
+// grid. A rough surface's speckle moves single nodes by several dB, which a crossing of the raw
+// levels follows but this fit averages out.
+struct LobeOverFloorFit {
+    bool ok = false;
+    double centreDeg = 0;
+    double lobeWidthDeg = 0;   // w
+    double floorDb = 0;        // F relative to A + F (the fitted level at the centre)
+    double widthDeg = 0;       // full width where A g + F falls to half of A + F
+};
+LobeOverFloorFit fitLobeOverFloor(const std::vector<double> &anglesDeg, const std::vector<double> &levelsDb);
 
 // Everything above, levels re-expressed relative to the maximum.
 CrossSection analyseCrossSection(const std::vector<double> &anglesDeg, const std::vector<double> &levelsDb);

@@ -56,18 +56,20 @@ bool RangeProcedure::checkInfo(const InstrumentInfo &info, std::string &)
     return true;
 }
 
-// The sensor moves forward (towards the target) by target distance - true range.
+// The sensor moves forward (towards the target) by target distance - true range: the stage's
+// offset on top of where a placement last put the sensor along the starting boresight.
 void RangeProcedure::planStep(int index, std::vector<Request> &moves)
 {
-    const double offset = m_run.params.targetDistanceM - m_trueRanges[static_cast<std::size_t>(index)];
+    const double forward = m_run.params.targetDistanceM - m_trueRanges[static_cast<std::size_t>(index)];
+    const double stage = forward - m_placedM;
     const InstrumentInfo &i = info();
     const bool travelKnown = i.stageMaxM > i.stageMinM;
-    if (m_useStage && (!travelKnown || (offset >= i.stageMinM && offset <= i.stageMaxM))) {
+    if (m_useStage && (!travelKnown || (stage >= i.stageMinM && stage <= i.stageMaxM))) {
         Request r;
         r.kind = Request::Kind::MoveStage;
-        r.stageM = offset;
+        r.stageM = stage;
         moves.push_back(r);
-        m_stageM = offset; // the placement below builds on it
+        m_stageM = stage;
         return;
     }
     planPlacement(index, moves);
@@ -78,7 +80,7 @@ bool RangeProcedure::replan(int index, const Request &refused, std::vector<Reque
     if (refused.kind != Request::Kind::MoveStage)
         return false;
     moves.clear();
-    m_stageM = m_lastStageM;
+    m_stageM = m_lastStageM; // the refused move left the stage where it was
     planPlacement(index, moves);
     return true;
 }
@@ -88,7 +90,7 @@ void RangeProcedure::planPlacement(int index, std::vector<Request> &moves)
     const InstrumentInfo &i = info();
     const double trueM = m_trueRanges[static_cast<std::size_t>(index)];
     if (i.autoHandSteps && i.isSimulator && i.startPose.known()) {
-        // Along the starting boresight, less what the stage already adds.
+        // Along the starting boresight, less what the stage adds on top.
         const double along = m_run.params.targetDistanceM - trueM - m_stageM;
         const double h = i.startPose.headingDeg * kPi / 180.0;
         Request r;
@@ -98,6 +100,7 @@ void RangeProcedure::planPlacement(int index, std::vector<Request> &moves)
         r.z = std::isfinite(i.startPose.z) ? i.startPose.z : 1.3;
         r.headingDeg = i.startPose.headingDeg;
         moves.push_back(r);
+        m_placedM = along;
         return;
     }
     planHand(index, moves);

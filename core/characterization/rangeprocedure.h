@@ -43,6 +43,7 @@ private:
     bool m_useStage = false;
     double m_stageM = 0;      // where the stage is (or goes) for the step being planned
     double m_lastStageM = 0;  // where it was at the last measured step
+    double m_placedM = 0;     // where SIMulation:SENSor put the sensor along the starting boresight
     RangeRun m_run;
 };
 

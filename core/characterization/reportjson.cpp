@@ -120,6 +120,8 @@ json toJson(const VisibilityReport &r)
             {"distance_m", number(r.distanceM)},
             {"angles", angles},
             {"visibility_deg", number(r.visibilityDeg)},
+            {"visibility_raw_deg", number(r.rawVisibilityDeg)},
+            {"centre_deg", number(r.centreDeg)},
             {"diffuse_db", number(r.diffuseDb)}};
 }
 

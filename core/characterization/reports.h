@@ -110,8 +110,14 @@ struct VisibilityReport {
     std::string material;
     double distanceM = 0;
     std::vector<AngleLevel> angles;
-    double visibilityDeg = 0;       // full width at -3 dB (NaN: not inside the scan)
-    double diffuseDb = 0;           // mean level beyond twice that (NaN: no angle out there)
+    // Full width at -3 dB: of the least-squares lobe over a floor (lobeanalysis.h) when it
+    // fits, else the interpolated crossing of the levels (NaN: not inside the scan).
+    double visibilityDeg = 0;
+    double rawVisibilityDeg = 0;    // the interpolated crossing of the levels themselves
+    double centreDeg = 0;           // where the lobe is (normal incidence)
+    // The power mean of the levels more than visibilityDeg from the centre, i.e. beyond twice
+    // the half-power angle, relative to the strongest (NaN: no angle out there).
+    double diffuseDb = 0;
 };
 
 } // namespace radar::characterization

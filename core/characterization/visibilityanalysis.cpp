@@ -23,30 +23,36 @@ void analyseVisibilityLevels(const std::vector<double> &anglesDeg, const std::ve
                              VisibilityReport &report)
 {
     report.angles.clear();
-    report.visibilityDeg = report.diffuseDb = std::nan("");
+    report.visibilityDeg = report.rawVisibilityDeg = report.diffuseDb = std::nan("");
     if (levelsDb.empty())
         return;
     const auto best = std::max_element(levelsDb.begin(), levelsDb.end());
     const double top = *best;
-    const double peakDeg = anglesDeg[static_cast<std::size_t>(best - levelsDb.begin())];
     std::vector<double> relative;
     for (std::size_t i = 0; i < levelsDb.size(); ++i) {
         relative.push_back(levelsDb[i] - top);
         report.angles.push_back({anglesDeg[i], relative.back()});
     }
-    report.visibilityDeg = halfPowerWidth(anglesDeg, relative);
+    report.rawVisibilityDeg = halfPowerWidth(anglesDeg, relative);
+    report.centreDeg = anglesDeg[static_cast<std::size_t>(best - levelsDb.begin())];
+    report.visibilityDeg = report.rawVisibilityDeg;
+    const LobeOverFloorFit fit = fitLobeOverFloor(anglesDeg, relative);
+    if (fit.ok && std::isfinite(fit.widthDeg)) {
+        report.visibilityDeg = fit.widthDeg;
+        report.centreDeg = fit.centreDeg;
+    }
     if (!(report.visibilityDeg > 0))
         return;
-    double sum = 0;
+    double power = 0;
     int n = 0;
     for (std::size_t i = 0; i < relative.size(); ++i) {
-        if (std::abs(anglesDeg[i] - peakDeg) > report.visibilityDeg) {
-            sum += relative[i];
+        if (std::abs(anglesDeg[i] - report.centreDeg) > report.visibilityDeg) {
+            power += std::pow(10.0, relative[i] / 10.0);
             ++n;
         }
     }
     if (n > 0)
-        report.diffuseDb = sum / n;
+        report.diffuseDb = 10.0 * std::log10(power / n);
 }
 
 VisibilityReport analyseVisibility(const VisibilityRun &run)

@@ -1,8 +1,10 @@
 #pragma once
 // Visibility analysis (thesis 6.2.2): the surface's echo at each angle, relative to the
-// strongest; the full width at half power (-3 dB) around the strongest, interpolated between
-// angles; the diffuse floor, the mean level (in dB) of the angles more than that full width
-// away from the strongest, i.e. beyond twice the half-power angle.
+// strongest; the full width at half power (-3 dB), from a least-squares lobe over a floor
+// (fitLobeOverFloor: a rough surface's speckle moves single angles by +-3 dB, enough to put a
+// raw crossing anywhere), with the raw interpolated crossing beside it; the diffuse floor, the
+// power mean of the angles more than that full width from the lobe's centre, i.e. beyond twice
+// the half-power angle.
 
 #include "reports.h"
 #include "spectrumreading.h"

@@ -16,5 +16,6 @@ add_library(radar_sim STATIC
 )
 add_library(radar::sim ALIAS radar_sim)
 target_include_directories(radar_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(radar_sim PUBLIC radar_core nlohmann_json::nlohmann_json)
+# The materials measurement's rules, which the simulator is calibrated to obey.
+target_link_libraries(radar_sim PUBLIC radar_core nlohmann_json::nlohmann_json PRIVATE radar_characterization)
 radar_set_warnings(radar_sim)

@@ -3,6 +3,7 @@
 
 #include "geometry.h"
 #include "ifprocessor.h"
+#include "materialsrule.h"
 #include "physics.h"
 #include "simtestsupport.h"
 
@@ -166,7 +167,26 @@ struct Procedure {
     double transmittanceDb, reflectivityDb;
 };
 
-// Thesis 6.2.1: reflector at 5 m, sample across the beam at 3 m, 10 acquisitions averaged.
+// Thesis 6.2.1: reflector at 5 m, sample across the beam at 3 m, 10 acquisitions averaged in
+// power, the levels read by the characterization library's rules (materialsrule.h), which the
+// simulator's calibration obeys.
+std::vector<double> meanSpectrumDb(Simulator &sim, const RadarConfig &config, const SensorState &state, int count = 10)
+{
+    const DerivedParams d = derive(config);
+    IfProcessor processor(config);
+    std::vector<std::int16_t> codes;
+    std::vector<double> power(static_cast<std::size_t>(d.binCount), 0.0);
+    for (int i = 0; i < count; ++i) {
+        sim.acquire(config, d, 0.0, state, codes);
+        const Spectrum &s = processor.process(codes);
+        for (std::size_t k = 0; k < power.size(); ++k)
+            power[k] += s.power[k] / count;
+    }
+    for (double &p : power)
+        p = 10.0 * std::log10(p);
+    return power;
+}
+
 Procedure materialsProcedure(const Scene &bench, const std::string &material, const RadarConfig &config = {})
 {
     const DerivedParams d = derive(config);
@@ -174,21 +194,11 @@ Procedure materialsProcedure(const Scene &bench, const std::string &material, co
     SensorState air = sim.initialState();
     SensorState with = air;
     with.sampleMaterial = material;
-    // The reflector level: the highest bin within half a ramp's range resolution (c / 4 BW)
-    // plus half a bin of 5 m; the sample level: the bin nearest the sample (docs/scene-format.md).
-    const double half = kSpeedOfLight / (4.0 * d.bandwidthHz) + d.binM / 2.0;
-    int reflectorBin = d.binOfRange(5.0 - half);
-    double reference = -400;
-    for (int k = d.binOfRange(5.0 - half); k <= d.binOfRange(5.0 + half); ++k) {
-        const double level = test::meanLevelAt(sim, config, air, k, 10);
-        if (level > reference) {
-            reference = level;
-            reflectorBin = k;
-        }
-    }
-    const double through = test::meanLevelAt(sim, config, with, reflectorBin, 10);
-    const double atSample = test::meanLevelAt(sim, config, with, d.binOfRange(bench.sampleDistanceM), 10);
-    return {through - reference, atSample - reference};
+    namespace ch = radar::characterization;
+    const ch::MaterialsReference ref =
+        ch::materialsReference(meanSpectrumDb(sim, config, air), d, ch::kMaterialsReflectorM, bench.sampleDistanceM);
+    const std::vector<double> withSample = meanSpectrumDb(sim, config, with);
+    return {ch::transmittanceDb(ref, withSample), ch::reflectivityDb(ref, withSample)};
 }
 
 } // namespace

@@ -1,0 +1,12 @@
+file(GLOB characterization_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(characterization_test_libs radar_characterization radar_core Eigen3::Eigen)
+# The end-to-end tests drive the procedures against the in-process simulator.
+if(TARGET radar_sim)
+  list(APPEND characterization_test_libs radar_sim)
+else()
+  list(FILTER characterization_test_sources EXCLUDE REGEX "endtoend")
+endif()
+radar_add_test_suite(characterization_tests SOURCES ${characterization_test_sources} LIBS ${characterization_test_libs})
+if(TARGET radar_sim)
+  target_compile_definitions(characterization_tests PRIVATE RADAR_HAVE_SIM=1)
+endif()
