@@ -218,7 +218,7 @@ const char *usageText()
     return "Usage: radar-characterize beam|range|materials|visibility --connect HOST:PORT --out REPORT.json\n"
            "           [--token-file F] [--pdf REPORT.pdf] [--csv REPORT.csv] [--recording FILE]\n"
            "           [--config CONFIG.json] [--auto] [procedure options]\n"
-           "       radar-characterize analyse --recording FILE --out REPORT.json [--csv REPORT.csv]\n"
+           "       radar-characterize analyse --recording FILE --out REPORT.json [--csv REPORT.csv] [--pdf REPORT.pdf]\n"
            "Runs a characterization procedure against a radar server, records every frame it uses\n"
            "(FILE, default REPORT.radrec beside the report) and writes the report (docs/cli.md).\n"
            "  --auto                 do the hand steps with the simulator (SIMulation:SAMPle/SENSor);\n"

@@ -1,5 +1,9 @@
 #include "reportfiles.h"
 
+#ifdef RADAR_CHARACTERIZE_PDF
+#include "pdfreport.h"
+#endif
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -35,7 +39,11 @@ bool writeFileAtomically(const std::string &path, const std::string &text, std::
 
 bool pdfSupported()
 {
+#ifdef RADAR_CHARACTERIZE_PDF
+    return true;
+#else
     return false;
+#endif
 }
 
 bool writeReportFiles(const CharacterizeOptions &o, const nlohmann::json &report, const std::string &csv,
@@ -46,6 +54,22 @@ bool writeReportFiles(const CharacterizeOptions &o, const nlohmann::json &report
         return false;
     if (!o.csv.empty() && !writeFileAtomically(o.csv, csv, error))
         return false;
+#ifdef RADAR_CHARACTERIZE_PDF
+    if (!o.pdf.empty()) {
+        const std::string temporary = o.pdf + ".tmp-" + std::to_string(::getpid());
+        std::error_code ec;
+        if (!writePdfReport(report, temporary, error)) {
+            std::filesystem::remove(temporary, ec);
+            return false;
+        }
+        std::filesystem::rename(temporary, o.pdf, ec);
+        if (ec) {
+            error = "cannot write " + o.pdf + ": " + ec.message();
+            std::filesystem::remove(temporary, ec);
+            return false;
+        }
+    }
+#endif
     return true;
 }
 

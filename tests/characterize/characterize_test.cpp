@@ -120,8 +120,20 @@ TEST_F(Characterize, BeamCrossSectionsRecoverTheSceneBeam)
 TEST_F(Characterize, BeamMeshReportsEveryNode)
 {
     ASSERT_TRUE(startServer("beam-roof.json"));
-    auto m = run("beam", {"--auto", "--pan", "-20:20:10", "--tilt", "-20:20:10", "--per-node", "2"});
+    auto m = run("beam", {"--auto", "--pan", "-20:20:10", "--tilt", "-20:20:10", "--per-node", "2", "--pdf", path("report.pdf")});
+#ifdef RADAR_CHARACTERIZE_PDF
     ASSERT_EQ(m.status, 0) << m.err;
+    const std::string pdf = radar::test::readFile(path("report.pdf"));
+    EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u);
+    EXPECT_GT(pdf.size(), 2000u);
+    EXPECT_FALSE(fs::exists(path("report.pdf.tmp-" + std::to_string(::getpid()))));
+#else
+    // Built without Qt Gui: --pdf is refused before anything moves.
+    ASSERT_EQ(m.status, 2) << m.err;
+    EXPECT_NE(m.err.find("--pdf"), std::string::npos) << m.err;
+    m = run("beam", {"--auto", "--pan", "-20:20:10", "--tilt", "-20:20:10", "--per-node", "2"});
+    ASSERT_EQ(m.status, 0) << m.err;
+#endif
     auto r = report();
     ASSERT_EQ(r["nodes"].size(), 25u);
     double strongest = -1e9;
