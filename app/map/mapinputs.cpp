@@ -1,5 +1,7 @@
 #include "mapinputs.h"
 
+#include "framemeasurer.h"
+
 #include "configjson.h"
 #include "derivedparams.h"
 #include "ifprocessor.h"
@@ -92,13 +94,8 @@ bool mapScene(const std::string &path, const std::string &radarConfigPath, doubl
 
 namespace {
 
-// Per configuration: its processor (IF frames) and bin size (spectrum frames).
-struct ConfigProcessing {
-    std::unique_ptr<IfProcessor> processor;
-    double binM = 0;
-};
-
-bool prepareConfig(const recording::ConfigRecord &rec, bool perRamp, ConfigProcessing &out, std::string &error)
+// The recording's configuration `rec` as the measurer's: the settings and the recorded bin size.
+bool prepareConfig(const recording::ConfigRecord &rec, FrameMeasurer &measurer, std::string &error)
 {
     // Core's parser: a mutated recording may hold 1e400 or a value nested deep enough that
     // copying it would overflow the stack.
@@ -117,11 +114,10 @@ bool prepareConfig(const recording::ConfigRecord &rec, bool perRamp, ConfigProce
         error = "configuration " + std::to_string(rec.configId) + " is not usable: " + errors.front().message;
         return false;
     }
-    config.processing.ramps = perRamp ? RampProcessing::PerRamp : RampProcessing::WholeCapture;
-    out.processor = std::make_unique<IfProcessor>(config);
-    out.binM = out.processor->derived().binM;
+    double binM = 0;
     if (derivedJson.is_object() && derivedJson.contains("bin_m") && derivedJson["bin_m"].is_number())
-        out.binM = derivedJson["bin_m"].get<double>();
+        binM = derivedJson["bin_m"].get<double>();
+    measurer.setConfiguration(rec.configId, config, binM);
     return true;
 }
 
@@ -132,7 +128,7 @@ bool mapRecording(const std::string &path, bool perRamp, mapping::Mapper &mapper
     recording::RecordingReader reader;
     if (!reader.open(path, error))
         return false;
-    std::map<std::uint32_t, ConfigProcessing> configs;
+    FrameMeasurer measurer(perRamp);
     recording::FrameCursor cursor = reader.cursor();
     Frame frame;
     mapping::Measurement m;
@@ -142,31 +138,19 @@ bool mapRecording(const std::string &path, bool perRamp, mapping::Mapper &mapper
             ++stats.skipped;
             continue;
         }
-        auto it = configs.find(frame.configId);
-        if (it == configs.end()) {
+        if (!measurer.knows(frame.configId)) {
             const recording::ConfigRecord *rec = reader.config(frame.configId);
             if (!rec) {
                 error = path + ": frame " + std::to_string(frame.seq) + " names configuration "
                         + std::to_string(frame.configId) + ", which the recording does not hold";
                 return false;
             }
-            ConfigProcessing cp;
-            if (!prepareConfig(*rec, perRamp, cp, error)) {
+            if (!prepareConfig(*rec, measurer, error)) {
                 error = path + ": " + error;
                 return false;
             }
-            it = configs.emplace(frame.configId, std::move(cp)).first;
         }
-        if (frame.kind == FrameKind::If) {
-            const Spectrum &s = it->second.processor->process(frame.ifCodes);
-            m.db = s.db;
-            m.binM = s.binM;
-        } else {
-            m.db = frame.spectrumDb;
-            m.binM = it->second.binM;
-        }
-        m.pose = {frame.pose.x, frame.pose.y, std::isfinite(frame.pose.z) ? frame.pose.z : 0.0,
-                  double(frame.pose.headingDeg) + frame.sweeperDeg + frame.panDeg};
+        measurer.measure(frame, m);
         std::string why;
         if (!mapper.integrate(m, why))
             ++stats.skipped; // a damaged frame costs only itself

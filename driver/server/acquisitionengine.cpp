@@ -203,6 +203,30 @@ double AcquisitionEngine::nowS() const
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_epoch).count();
 }
 
+double AcquisitionEngine::deviceNowS() const
+{
+    if (!m_simulatedTime)
+        return nowS();
+    // Acquiring: the time of the next frame. Idle: the clock runs on with the wall clock.
+    return m_simStepping.load() ? m_simNextS.load() : nowS() + m_simOffsetS.load();
+}
+
+double AcquisitionEngine::acquisitionTime(std::chrono::steady_clock::time_point start, double periodS, bool afterIdle)
+{
+    const double wall = std::chrono::duration<double>(start - m_epoch).count();
+    if (!m_simulatedTime)
+        return wall;
+    // Back to back: exactly one frame period after the previous frame, however long the
+    // simulator took. After a pause: the time the device clock ran on to meanwhile.
+    double t = m_lastTS < 0 ? wall : m_lastTS + periodS;
+    if (afterIdle)
+        t = std::max(t, wall + m_simOffsetS.load());
+    m_simOffsetS.store(t - wall);
+    m_lastTS = t;
+    m_simNextS.store(t + periodS);
+    return t;
+}
+
 std::string AcquisitionEngine::lastError() const
 {
     std::lock_guard lock(m_mutex);
@@ -215,10 +239,16 @@ void AcquisitionEngine::setError(const std::string &error)
     m_lastError = error;
 }
 
-bool AcquisitionEngine::waitForWork()
+bool AcquisitionEngine::waitForWork(bool &idle)
 {
     std::unique_lock lock(m_mutex);
-    m_workCv.wait(lock, [this] { return !m_running || m_continuous || m_nextSeq <= m_maxTicket; });
+    const auto work = [this] { return !m_running || m_continuous || m_nextSeq <= m_maxTicket; };
+    // Idle: nothing was asked for, or measurements one at a time (the clock ran on meanwhile).
+    idle = !m_continuous || !work();
+    m_simStepping.store(!idle);
+    m_workCv.wait(lock, work);
+    if (idle)
+        m_simStepping.store(false);
     return m_running;
 }
 
@@ -282,7 +312,8 @@ void AcquisitionEngine::acquisitionLoop()
     DerivedParams derived;
     std::uint32_t id = 0; // forces the first apply
     auto nextStart = std::chrono::steady_clock::now();
-    while (waitForWork()) {
+    bool idle = true;
+    while (waitForWork(idle)) {
         if (!applyPendingConfig(config, derived, id)) {
             std::this_thread::sleep_for(std::chrono::milliseconds(50));
             continue;
@@ -309,7 +340,7 @@ void AcquisitionEngine::acquisitionLoop()
             std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count());
         capture->configId = id;
         capture->config = config;
-        capture->context = makeContext(std::chrono::duration<double>(start - m_epoch).count());
+        capture->context = makeContext(acquisitionTime(start, derived.framePeriodS, idle));
         std::string error;
         if (!m_backend->acquire(capture->context, capture->codes, error)) {
             // No frame rather than a made-up one; the seq it had stays unused (a gap clients see).

@@ -56,6 +56,13 @@ public:
     Pose pose() const;
 
     double nowS() const;
+    // Simulated time (before start()): an acquisition's time advances by at least one frame
+    // period per frame, so a drive unpaced by --fast runs its trajectory with the frames, not
+    // the wall clock; between acquisitions it runs on with the wall clock.
+    void setSimulatedTime(bool on) { m_simulatedTime = on; }
+    // The clock of the devices and the simulated drive: nowS() in real time, simulated time ahead
+    // of it otherwise. Motion and SIM:DRIV take their start times from it.
+    double deviceNowS() const;
     FrameRing &ring() { return m_ring; }
     MotionDevices &motion() { return m_motion; }
     Backend &backend() { return *m_backend; }
@@ -75,14 +82,20 @@ private:
 
     void acquisitionLoop();
     void processingLoop();
-    bool waitForWork();
+    bool waitForWork(bool &idle);
     bool applyPendingConfig(RadarConfig &config, DerivedParams &derived, std::uint32_t &id);
     AcquireContext makeContext(double tS) const;
+    double acquisitionTime(std::chrono::steady_clock::time_point start, double periodS, bool afterIdle);
     void adoptRecorded(Capture &capture, RadarConfig &config, DerivedParams &derived, std::uint32_t &id);
     void setError(const std::string &error);
 
     std::unique_ptr<Backend> m_backend;
     bool m_fast;
+    bool m_simulatedTime = false;
+    std::atomic<double> m_simOffsetS{0}; // simulated time minus nowS() at the last frame
+    std::atomic<double> m_simNextS{0};   // simulated time of the next frame
+    std::atomic<bool> m_simStepping{false}; // continuous: the clock steps by frame periods
+    double m_lastTS = -1;                // acquisition thread only
     FrameRing m_ring;
     MotionDevices m_motion;
     std::chrono::steady_clock::time_point m_epoch;

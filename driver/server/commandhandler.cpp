@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -164,7 +165,9 @@ void CommandHandler::addCommon()
                 return e;
             c.wait = {};
             c.wait.kind = kind;
-            c.wait.deadlineS = m_engine.motion().finishTime();
+            // finishTime is on the device clock, the wait on the wall clock; the device clock
+            // runs at least as fast (simulated time), so waiting the rest in wall time suffices.
+            c.wait.deadlineS = m_engine.nowS() + std::max(0.0, m_engine.motion().finishTime() - m_engine.deviceNowS());
             c.wait.header = u.header;
             resume(c, m_engine.nowS());
             return ScpiError{};

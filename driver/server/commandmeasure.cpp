@@ -233,7 +233,7 @@ ScpiError CommandHandler::moveAxis(const ProgramUnit &unit, int axis, const char
     m_engine.motion().limits(a, lo, hi);
     if (auto e = protocol::readNumber(unit.params[0], name, {lo, hi, 0.0}, v); e.failed())
         return e;
-    m_engine.motion().moveTo(a, v, m_engine.nowS());
+    m_engine.motion().moveTo(a, v, m_engine.deviceNowS());
     return {};
 }
 
@@ -267,7 +267,7 @@ void CommandHandler::addMotion()
             if (auto e = needMotion(); e.failed())
                 return e;
             if (u.params.size() == 1 && u.params[0].type == Parameter::Type::Token && equalsIgnoreCase(u.params[0].text, "OFF")) {
-                m_engine.motion().stopScan(m_engine.nowS());
+                m_engine.motion().stopScan(m_engine.deviceNowS());
                 return ScpiError{};
             }
             if (auto e = protocol::expectCount(u, 2); e.failed())
@@ -277,7 +277,7 @@ void CommandHandler::addMotion()
                 return e;
             if (auto e = protocol::readNumber(u.params[1], "period_s", {0.1, 3600.0, 6.0}, period); e.failed())
                 return e;
-            m_engine.motion().startScan(amp, period, m_engine.nowS());
+            m_engine.motion().startScan(amp, period, m_engine.deviceNowS());
             return ScpiError{};
         }, Guard::Motion);
 }
@@ -374,7 +374,7 @@ void CommandHandler::addSimulation()
             if (auto e = protocol::readBoolean(u.params[0], "SIM:DRIV", on); e.failed())
                 return e;
             std::string error;
-            if (!m_engine.backend().simulation()->setDrive(on, m_engine.nowS(), error))
+            if (!m_engine.backend().simulation()->setDrive(on, m_engine.deviceNowS(), error))
                 return ScpiError{SettingsConflict, error};
             return ScpiError{};
         }, Guard::Simulation);

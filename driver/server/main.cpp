@@ -24,7 +24,8 @@ const char *kUsage =
     "  --listen H:P      listen address (default 127.0.0.1:5025; port 0 picks a free port)\n"
     "  --token-file F    require SYSTem:AUTHenticate \"<first line of F>\" on every connection\n"
     "  --recording FILE  replay: the recording to serve (looped, with its own configuration)\n"
-    "  --fast            acquire as fast as possible instead of the module's pace\n"
+    "  --fast            acquire as fast as possible instead of the module's pace, in simulated\n"
+    "                    time (a simulated drive follows its trajectory frame by frame)\n"
     "  --spi-device DEV  spidev: the DDS device (default /dev/spidev1.0; the ADC is DEV's .1)\n"
     "  --quiet           no log lines on stderr\n"
     "  --help, --version\n";
@@ -100,6 +101,7 @@ int main(int argc, char **argv)
                 return usageError("--spi-device needs a device path");
         } else if (a == "--fast") {
             options.fast = true;
+            options.simulatedTime = true;
         } else if (a == "--quiet") {
             options.quiet = true;
         } else {

@@ -17,6 +17,8 @@ struct ServerOptions {
     std::string tokenFile;         // non-empty: connections must SYSTem:AUTHenticate first
     std::string recordingPath;     // replay backend
     bool fast = false;             // acquire as fast as possible instead of the module's pace
+    bool simulatedTime = false;    // a frame's time advances by at least its frame period (a fast drive
+                                   // follows its trajectory frame by frame, not by the wall clock)
     std::string spiDevice = "/dev/spidev1.0"; // spidev backend
     std::size_t ringFrames = 2048;  // recent frames kept for FETCh ...
     std::size_t ringBytes = 64u << 20; // ... and at most this many bytes of them (oldest leave first)

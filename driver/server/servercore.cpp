@@ -138,6 +138,7 @@ bool ServerCore::start(std::string &error)
     if (!backend)
         return false;
     m_engine = std::make_unique<AcquisitionEngine>(std::move(backend), m_options.fast, m_options.ringFrames, m_options.ringBytes);
+    m_engine->setSimulatedTime(m_options.simulatedTime);
     m_shared.engine = m_engine.get();
     m_shared.identity = std::string(kProjectName) + "," + m_engine->backend().model() + "," + m_engine->backend().serial() + "," + kVersion;
     m_shared.log = [this](const std::string &line) { log(line); };

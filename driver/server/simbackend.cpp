@@ -133,6 +133,21 @@ SimBackend::AcquireState SimBackend::takeControls() const
     return state;
 }
 
+namespace {
+
+// The frame carries the pose and sweeper angle the simulator used: a trajectory's sweeper
+// replaces the sweeper device's angle, so the device's must not be stamped (issue 13).
+void stampDrive(const sim::SensorState &state, AcquireContext &context)
+{
+    context.sweeperDeg = state.sweeperDeg;
+    context.pose.x = static_cast<float>(state.x);
+    context.pose.y = static_cast<float>(state.y);
+    context.pose.z = static_cast<float>(state.z);
+    context.pose.headingDeg = static_cast<float>(state.headingDeg);
+}
+
+} // namespace
+
 bool SimBackend::acquire(AcquireContext &context, std::vector<std::int16_t> &codes, std::string &)
 {
     std::lock_guard lock(m_mutex);
@@ -142,8 +157,10 @@ bool SimBackend::acquire(AcquireContext &context, std::vector<std::int16_t> &cod
     state.tiltDeg = context.tiltDeg;
     state.sweeperDeg = context.sweeperDeg;
     state.stageM = context.stageM;
-    if (controls.drive)
+    if (controls.drive) {
         state = m_impl->simulator->trajectoryState(context.tS - controls.driveStartS, state);
+        stampDrive(state, context);
+    }
     m_impl->simulator->acquire(m_impl->config, m_impl->derived, context.tS, state, codes);
     return true;
 }
