@@ -198,6 +198,7 @@ Json toJson(const DerivedParams &d)
         {"ramps_per_capture", d.rampsPerCapture},
         {"whole_ramps", d.wholeRamps},
         {"transition_samples", d.transitionSamples},
+        {"per_ramp_fits", d.perRampFits},
         {"frame_period_s", d.framePeriodS},
         {"frame_rate_hz", d.frameRateHz},
         {"warnings", d.warnings},

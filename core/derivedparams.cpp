@@ -71,8 +71,13 @@ DerivedParams derive(const RadarConfig &config)
     d.frameRateHz = 1.0 / d.framePeriodS;
     if (!d.wholeRamps)
         d.warnings.push_back(rampWarning(d));
-    if (config.processing.ramps == RampProcessing::PerRamp && d.rampsPerCapture < 0.95)
-        d.warnings.push_back("per-ramp processing needs at least one whole ramp per capture");
+    d.perRampFits = d.rampsPerCapture >= 0.95 && d.samplesPerRamp - d.transitionSamples >= 8;
+    // Per ramp is the default, so a capture shorter than a ramp (NINCR 4095) is not refused:
+    // it is processed whole, and said so.
+    if (config.processing.ramps == RampProcessing::PerRamp && !d.perRampFits)
+        d.warnings.push_back(formatText("per-ramp processing needs a whole ramp of at least 8 valid samples; the capture "
+                                        "holds %.2f ramps of %.1f samples (%d invalid), so it is processed whole",
+                                        d.rampsPerCapture, d.samplesPerRamp, d.transitionSamples));
     return d;
 }
 

@@ -31,6 +31,7 @@ struct DerivedParams {
     double rampsPerCapture = 0;
     bool wholeRamps = false;       // the capture holds a whole number of ramps (within 5 % of one)
     int transitionSamples = 0;     // invalid samples at the start of each ramp
+    bool perRampFits = false;      // a whole ramp of at least 8 valid samples: per-ramp processing can run
     double framePeriodS = 0;       // capture plus the module's overhead
     double frameRateHz = 0;        // expected acquisitions per second
     std::vector<std::string> warnings;

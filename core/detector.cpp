@@ -17,10 +17,28 @@ SubBinRefiner::Input refinerInput(const IfProcessor &p)
     return p.perRamp() ? SubBinRefiner::Input::Power : SubBinRefiner::Input::Complex;
 }
 
+// A whole capture of several ramps, each restarting the sweep's phase, is a comb: lines this
+// many bins apart under the response of one ramp. 1 when there is no comb (per ramp, or a
+// capture of less than about two ramps).
+int combSpacingBins(const IfProcessor &p)
+{
+    const DerivedParams &d = p.derived();
+    if (p.perRamp() || d.rampsPerCapture < 1.5 || d.samplesPerRamp <= 0)
+        return 1;
+    return std::max(1, static_cast<int>(std::lround(d.fftLength / d.samplesPerRamp)));
+}
+
 // CFAR cells are resolution cells: FFT bins per 1/T of the window actually used (the padding
-// factor for a whole capture, more for the shorter per-ramp segments).
+// factor for one ramp's capture, more for the shorter per-ramp segments). In a comb a target is
+// as wide as one ramp's resolution, so its cells are the ramp's: with the capture's cells the
+// line beside a target between two lines fell into its training cells and the two masked each
+// other (a reflector at 1.5 m went undetected). alpha is then that of the ramp cells, which is
+// conservative for the noise, independent per bin.
 int resolutionCellBins(const IfProcessor &p)
 {
+    const int comb = combSpacingBins(p);
+    if (comb > 1)
+        return comb;
     return std::max(1, static_cast<int>(std::lround(static_cast<double>(p.derived().fftLength) / p.windowLength())));
 }
 
@@ -31,7 +49,8 @@ Detector::Detector(const IfProcessor &processor)
       m_refiner(processor.config().processing.window, processor.windowLength(), processor.derived().fftLength,
                 refinerInput(processor)),
       m_cfar(m_config, resolutionCellBins(processor)),
-      m_binM(processor.derived().binM)
+      m_binM(processor.derived().binM),
+      m_combBins(combSpacingBins(processor))
 {
     // Sized for the worst case once, so detect() does not allocate per frame.
     m_peaks.reserve(static_cast<std::size_t>(processor.derived().binCount));
@@ -62,10 +81,25 @@ void Detector::findPeaks(const Spectrum &s, int lo, int hi)
         if ((flags[0] | flags[1] | flags[2] | flags[3]) == 0)
             continue;
         for (int j = 0; j < 4; ++j) {
-            if (flags[j])
-                m_peaks.push_back(lo + static_cast<int>(base) + j);
+            const int k = lo + static_cast<int>(base) + j;
+            if (flags[j] && isCombPeak(p, k, lo, hi))
+                m_peaks.push_back(k);
         }
     }
+}
+
+bool Detector::isCombPeak(const std::vector<float> &p, int k, int lo, int hi) const
+{
+    // In a comb every line is a local maximum of its neighbours; a target is the strongest line
+    // within one spacing, the others are its response's sidelobes. Only lines inside the search
+    // band compete: near the 1 kHz edge a target's nearest line may lie below the band (with the
+    // thesis' configuration the 0.6 m line for a reflector at 0.9 m), and the stripes put it
+    // on the line inside the band instead of losing it.
+    for (int d = 2; d <= m_combBins; ++d) {
+        if ((k - d >= lo && !(p[k] > p[k - d])) || (k + d <= hi && !(p[k] >= p[k + d])))
+            return false;
+    }
+    return true;
 }
 
 Target Detector::refine(const Spectrum &s, int k) const

@@ -23,12 +23,14 @@ public:
 
 private:
     void findPeaks(const Spectrum &spectrum, int lo, int hi);
+    bool isCombPeak(const std::vector<float> &power, int k, int lo, int hi) const;
     Target refine(const Spectrum &spectrum, int k) const;
 
     DetectorConfig m_config;
     SubBinRefiner m_refiner;
     Cfar m_cfar;
     double m_binM = 0;
+    int m_combBins = 1; // whole capture of several ramps: spacing of its comb lines
     std::vector<int> m_peaks;
     std::vector<float> m_threshold;
     std::vector<std::uint32_t> m_mask;

@@ -32,9 +32,9 @@ int rampCount(const RadarConfig &c, const DerivedParams &d)
 
 IfProcessor::IfProcessor(const RadarConfig &config) : m_config(config), m_derived(derive(config))
 {
-    // Per-ramp needs one whole ramp; validation refuses less, and this keeps an unvalidated
-    // configuration safe.
-    m_perRamp = config.processing.ramps == RampProcessing::PerRamp && m_derived.rampsPerCapture >= 0.95;
+    // Per ramp needs a whole ramp of enough valid samples; a capture without one is processed
+    // whole (derive() warns), so that per ramp can be the default for every configuration.
+    m_perRamp = config.processing.ramps == RampProcessing::PerRamp && m_derived.perRampFits;
     const bool perRamp = m_perRamp;
     m_windowLength = perRamp ? std::min(rampWindowLength(m_derived), config.adc.samples) : config.adc.samples;
     m_window = makeWindow(config.processing.window, m_windowLength);

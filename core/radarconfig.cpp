@@ -33,6 +33,13 @@ constexpr std::array<std::pair<RampProcessing, const char *>, 2> kRampModes{{
 
 } // namespace
 
+RadarConfig thesisWholeCaptureConfig()
+{
+    RadarConfig c;
+    c.processing.ramps = RampProcessing::WholeCapture;
+    return c;
+}
+
 std::string_view toString(SweepPattern v) { return v == SweepPattern::Saw ? "SAW" : "TRIANGLE"; }
 
 std::string_view toString(WindowKind v)

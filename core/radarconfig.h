@@ -1,7 +1,8 @@
 #pragma once
 // The typed radar configuration: DDS, ADC, processing and detector settings with the defaults
-// of protocol.md (the thesis' best combination, Table 4.1). Values are raw: validation and the
-// derived physics live in validation.h and derivedparams.h.
+// of protocol.md (the thesis' best combination, Table 4.1), processed per ramp (an extension:
+// see RampProcessing). Values are raw: validation and the derived physics live in validation.h
+// and derivedparams.h.
 
 #include <cstdint>
 #include <optional>
@@ -15,7 +16,10 @@ enum class WindowKind { Rectangular, Hann, Hamming, Blackman };
 enum class DetectorMode { Max, Threshold, Cfar };
 enum class CfarKind { CellAveraging, OrderedStatistic };
 // Whole capture is the thesis' way; per-ramp drops each ramp's invalid transition and averages
-// the ramps' power spectra incoherently.
+// the ramps' power spectra incoherently. Per ramp is the default: a whole capture of ramps that
+// each restart the sweep is a comb that pulls a reflector to the nearest line (18 cm RMS range
+// error with the thesis' configuration against 1 cm per ramp). A capture that holds no whole
+// ramp of at least 8 valid samples is processed whole in per-ramp mode (derive() says so).
 enum class RampProcessing { WholeCapture, PerRamp };
 
 struct DdsConfig {
@@ -36,7 +40,7 @@ struct AdcConfig {
 struct ProcessingConfig {
     WindowKind window = WindowKind::Rectangular;
     int padding = 1;
-    RampProcessing ramps = RampProcessing::WholeCapture;
+    RampProcessing ramps = RampProcessing::PerRamp;
     bool operator==(const ProcessingConfig &) const = default;
 };
 
@@ -59,6 +63,10 @@ struct RadarConfig {
     DetectorConfig detector;
     bool operator==(const RadarConfig &) const = default;
 };
+
+// The thesis' own processing, as a named preset: the default configuration processed as one
+// whole capture (its stripes included, thesis 6.1.2).
+RadarConfig thesisWholeCaptureConfig();
 
 // Names as the protocol spells them (long form, upper case): SAW, TRIANGLE, RECTANGULAR, ...
 std::string_view toString(SweepPattern v);

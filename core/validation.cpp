@@ -116,24 +116,6 @@ void validateDetector(const DetectorConfig &det, std::vector<FieldError> &errors
     checkIntRange(errors, "os_rank", "OS-CFAR rank", det.osRank, 0, 2L * det.trainingCells);
 }
 
-void validateCombination(const RadarConfig &config, std::vector<FieldError> &errors)
-{
-    if (!errors.empty())
-        return;
-    if (config.processing.ramps == RampProcessing::PerRamp) {
-        const DerivedParams d = derive(config);
-        if (d.samplesPerRamp - d.transitionSamples < 8) {
-            add(errors, "ramps", -221, "ramp_samples",
-                "per-ramp processing needs at least 8 valid samples per ramp; this configuration has %s samples per "
-                "ramp and %d invalid",
-                fixed(d.samplesPerRamp, 1).c_str(), d.transitionSamples);
-        } else if (d.rampsPerCapture < 0.95) {
-            add(errors, "ramps", -221, "ramp_whole", "per-ramp processing needs at least one whole ramp; the capture holds %s",
-                fixed(d.rampsPerCapture, 2).c_str());
-        }
-    }
-}
-
 } // namespace
 
 std::int64_t ConfigLimits::fstartMin() { return static_cast<std::int64_t>(std::ceil(kBandLowHz / kDdsFrequencyUnitHz)); }
@@ -150,7 +132,6 @@ std::vector<FieldError> validate(const RadarConfig &config)
     validateAdc(config.adc, errors);
     validateProcessing(config.processing, errors);
     validateDetector(config.detector, errors);
-    validateCombination(config, errors);
     return errors;
 }
 

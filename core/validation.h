@@ -22,8 +22,6 @@ struct FieldError {
     //   band_width   bandwidth Hz
     //   band         FSTART, start GHz, end GHz, lowest FSTART, highest FSTART
     //   buffer       samples, divider, raw samples, buffer size, most samples, divider
-    //   ramp_samples samples per ramp, invalid samples
-    //   ramp_whole   ramps per capture
     // and from fromJson() (configjson.h):
     //   not_object   (none)
     //   unknown_key  key

@@ -965,8 +965,12 @@
 <context>
     <name>radar::widgets::PresetStore</name>
     <message>
-        <source>Thesis best combination (Table 4.1)</source>
-        <translation>Nejlepší kombinace z práce (tabulka 4.1)</translation>
+        <source>Default: thesis settings, per ramp</source>
+        <translation>Výchozí: nastavení z práce, po rampách</translation>
+    </message>
+    <message>
+        <source>Thesis: whole capture (Table 4.1)</source>
+        <translation>Práce: celý záznam (tabulka 4.1)</translation>
     </message>
     <message>
         <source>Fine range grid (Hann, padding 8)</source>

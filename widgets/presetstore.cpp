@@ -33,7 +33,10 @@ QString PresetStore::defaultFolder()
 std::vector<Preset> PresetStore::builtIns()
 {
     std::vector<Preset> out;
-    out.push_back({tr("Thesis best combination (Table 4.1)"), RadarConfig{}, true});
+    // The default first: the thesis' best combination (Table 4.1) processed per ramp. The
+    // thesis' own whole-capture processing, stripes and all, stays one choice away.
+    out.push_back({tr("Default: thesis settings, per ramp"), RadarConfig{}, true});
+    out.push_back({tr("Thesis: whole capture (Table 4.1)"), thesisWholeCaptureConfig(), true});
     RadarConfig fine;
     fine.processing.padding = 8;
     fine.processing.window = WindowKind::Hann;

@@ -1,6 +1,7 @@
 #pragma once
-// Parameter presets: the built-in ones (the thesis' best combination first) and user presets
-// stored as JSON files (the core's toJson/fromJson form) in a folder.
+// Parameter presets: the built-in ones (the default first, then the thesis' whole-capture
+// processing) and user presets stored as JSON files (the core's toJson/fromJson form) in a
+// folder.
 
 #include "radarconfig.h"
 

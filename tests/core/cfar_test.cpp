@@ -35,7 +35,10 @@ namespace {
 
 double measuredFalseAlarmRate(CfarKind kind, double pfa, int padding)
 {
+    // The whole capture: its noise bins are exponentially distributed, as alpha assumes (the
+    // per-ramp average of three ramps is not).
     RadarConfig c;
+    c.processing.ramps = RampProcessing::WholeCapture;
     c.processing.padding = padding;
     c.detector.cfarKind = kind;
     c.detector.falseAlarmProbability = pfa;

@@ -23,7 +23,10 @@ std::vector<std::int16_t> twoTargets(const IfProcessor &p, std::mt19937 &rng, do
 
 RadarConfig withMode(DetectorMode mode)
 {
+    // The synthetic tones run on through the capture (no ramp restarts): the detector is tested
+    // on their whole-capture spectrum, where each is one clean line.
     RadarConfig c;
+    c.processing.ramps = RampProcessing::WholeCapture;
     c.processing.window = WindowKind::Hann;
     c.detector.mode = mode;
     return c;

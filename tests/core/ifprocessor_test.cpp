@@ -27,7 +27,9 @@ class ToneInBin : public ::testing::TestWithParam<std::tuple<WindowKind, int>> {
 
 TEST_P(ToneInBin, PeaksAtTheNearestBin)
 {
+    // The whole capture's bin grid (per-ramp segments are shorter, their lines wider).
     RadarConfig c;
+    c.processing.ramps = RampProcessing::WholeCapture;
     c.processing.window = std::get<0>(GetParam());
     c.processing.padding = std::get<1>(GetParam());
     IfProcessor p(c);
@@ -98,6 +100,7 @@ TEST(IfProcessor, PerRampDropsTheTransitionsThatWholeCaptureKeeps)
     // A tone plus a spike at each ramp start (the invalid transition of thesis 3.4.1): the
     // per-ramp spectrum keeps the tone and loses the spikes' broadband floor.
     RadarConfig whole;
+    whole.processing.ramps = RampProcessing::WholeCapture;
     whole.processing.window = WindowKind::Hann;
     RadarConfig perRamp = whole;
     perRamp.processing.ramps = RampProcessing::PerRamp;

@@ -60,9 +60,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"GuardHigh", [](RadarConfig &c) { c.detector.guardCells = 33; }, "guard_cells", -222, "allowed 0 to 32"},
         BadField{"TrainingZero", [](RadarConfig &c) { c.detector.trainingCells = 0; }, "training_cells", -222, "allowed 1 to 64"},
         BadField{"PfaOne", [](RadarConfig &c) { c.detector.falseAlarmProbability = 1.0; }, "pfa", -222, "false-alarm probability 1 is out of range"},
-        BadField{"OsRankHigh", [](RadarConfig &c) { c.detector.osRank = 17; }, "os_rank", -222, "allowed 0 to 16"},
-        BadField{"PerRampWithoutWholeRamp", [](RadarConfig &c) { c.processing.ramps = RampProcessing::PerRamp; c.adc.samples = 48; },
-                 "ramps", -221, "at least one whole ramp"}),
+        BadField{"OsRankHigh", [](RadarConfig &c) { c.detector.osRank = 17; }, "os_rank", -222, "allowed 0 to 16"}),
     [](const ::testing::TestParamInfo<BadField> &info) { return info.param.name; });
 
 TEST(Validation, ReportsEveryBadFieldAtOnce)

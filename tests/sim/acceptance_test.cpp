@@ -80,7 +80,7 @@ TEST(Acceptance, WholeCaptureShowsTheThesisStripes)
     // lands on the ramp-harmonic "stripes": errors of a fraction of a 0.6 m ramp resolution,
     // 19 cm standard deviation on the hardware. The simulator's ramps restart their phase the
     // same way, so it shows the same magnitude, not the per-ramp chain's millimetres.
-    RadarConfig config;
+    RadarConfig config = thesisWholeCaptureConfig();
     config.detector.mode = DetectorMode::Max;
     SignalChain chain(config);
     std::vector<std::int16_t> codes;

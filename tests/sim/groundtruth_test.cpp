@@ -71,7 +71,7 @@ TEST(GroundTruth, ExpectedLevelMatchesThePerRampSpectrum)
 
 TEST(GroundTruth, OcclusionAppliesTheCalibratedTransmission)
 {
-    const RadarConfig config;
+    const RadarConfig config = thesisWholeCaptureConfig(); // Table 6.1 was measured that way
     const DerivedParams d = derive(config);
     Scene open = test::emptyScene();
     open.reflectors.push_back(test::reflectorAt(6.0, 0.0));

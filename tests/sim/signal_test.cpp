@@ -121,7 +121,9 @@ TEST(Signal, TwoScatterersInterfereWithHalfWavelengthPeriod)
 
 TEST(Signal, NoiseFloorIsTheScenesLevel)
 {
-    const RadarConfig config; // thesis configuration, rectangular window
+    // The thesis configuration as scene.md defines the floor: rectangular window, whole capture
+    // (a per-ramp segment is a third as long, so its bins hold 4.8 dB more noise in dBFS).
+    const RadarConfig config = thesisWholeCaptureConfig();
     const DerivedParams d = derive(config);
     for (double floorDb : {-75.0, -60.0}) {
         Scene s = test::emptyScene();

@@ -10,11 +10,17 @@
 using namespace radar;
 using namespace radar::widgets;
 
-TEST(PresetStore, BuiltInsAreValidAndTheThesisCombinationComesFirst)
+TEST(PresetStore, BuiltInsAreValidTheDefaultFirstThenTheThesisWholeCapture)
 {
     const auto presets = PresetStore::builtIns();
     ASSERT_GE(presets.size(), 2u);
     EXPECT_EQ(presets.front().config, RadarConfig{});
+    EXPECT_EQ(presets.front().config.processing.ramps, RampProcessing::PerRamp);
+    // The thesis' processing: the same settings, processed as one whole capture.
+    RadarConfig thesis;
+    thesis.processing.ramps = RampProcessing::WholeCapture;
+    EXPECT_EQ(presets[1].config, thesis);
+    EXPECT_TRUE(presets[1].name.contains("whole capture")) << presets[1].name.toStdString();
     for (const Preset &p : presets)
         EXPECT_TRUE(validate(p.config).empty()) << p.name.toStdString() << ": " << joinMessages(validate(p.config));
 }
