@@ -144,4 +144,29 @@ const std::vector<std::string> &builtinSamples()
     return names;
 }
 
+const std::vector<ThesisMaterial> &thesisTable61()
+{
+    static const std::vector<ThesisMaterial> table{
+        {"air", "Air (reference)", 0.000, -5.963},
+        {"paper", "Paper (250 g/m2)", -0.139, -5.742},
+        {"polystyrene", "Extruded PS (6 mm)", -0.124, -5.993},
+        {"cotton", "Cotton cloth", -1.001, -4.331},
+        {"cardboard", "Cardboard (2 mm)", -2.779, -2.875},
+        {"glass", "Window glass (1 mm)", -2.688, -2.768},
+        {"spruce", "Spruce (18 mm)", -3.893, -5.073},
+        {"aluminium", "Al sheet (1 mm)", -6.370, -1.703},
+        {"ytong", "YTONG wall (10 cm)", -6.530, -0.371},
+        {"brick", "Brick wall (60 cm)", -8.347, -0.558},
+    };
+    return table;
+}
+
+const ThesisMaterial *thesisMaterial(const std::string &name)
+{
+    for (const ThesisMaterial &m : thesisTable61())
+        if (m.name == name)
+            return &m;
+    return nullptr;
+}
+
 } // namespace radar::characterization

@@ -53,4 +53,14 @@ struct VisibilityParams {
 // Thesis Table 6.1's samples, in its order (scene.md's built-in names).
 const std::vector<std::string> &builtinSamples();
 
+// Thesis Table 6.1 itself, for the report's comparison column: "air" (the reference) first.
+struct ThesisMaterial {
+    std::string name;
+    std::string description;    // as the thesis names the sample
+    double transmittanceDb = 0;
+    double reflectivityDb = 0;
+};
+const std::vector<ThesisMaterial> &thesisTable61();
+const ThesisMaterial *thesisMaterial(const std::string &name);  // nullptr when not in the table
+
 } // namespace radar::characterization

@@ -102,8 +102,12 @@ json toJson(const RangeReport &r)
 json toJson(const MaterialsReport &r)
 {
     json samples = json::array();
-    for (const MaterialResult &m : r.samples)
-        samples.push_back({{"name", m.name}, {"transmittance_db", number(m.transmittanceDb)}, {"reflectivity_db", number(m.reflectivityDb)}});
+    for (const MaterialResult &m : r.samples) {
+        json s = {{"name", m.name}, {"transmittance_db", number(m.transmittanceDb)}, {"reflectivity_db", number(m.reflectivityDb)}};
+        if (const ThesisMaterial *t = thesisMaterial(m.name)) // thesis Table 6.1's value beside it
+            s["thesis"] = {{"transmittance_db", t->transmittanceDb}, {"reflectivity_db", t->reflectivityDb}};
+        samples.push_back(std::move(s));
+    }
     return {{"reference_db", number(r.referenceDb)},
             {"air_reflectivity_db", number(r.airReflectivityDb)},
             {"reflector_m", number(r.reflectorM)},
