@@ -10,6 +10,7 @@ add_executable(radar-characterize
   runobserver.cpp
   runrecorder.cpp
   spectrummaker.cpp
+  stopsignal.cpp
   syncinstrument.cpp)
 target_link_libraries(radar-characterize PRIVATE radar_characterization radar_recording radar_syncclient radar_core
   nlohmann_json::nlohmann_json Threads::Threads)

@@ -7,6 +7,7 @@
 #include "recordedrun.h"
 #include "reportfiles.h"
 #include "runobserver.h"
+#include "stopsignal.h"
 #include "syncinstrument.h"
 #include "visibilityprocedure.h"
 
@@ -128,13 +129,16 @@ RunOutcome CharacterizeRun::runProcedure()
     procedure->start();
     while (!procedure->finished()) {
         procedure->step();
-        if (!observer.recordError().empty())
+        if (!observer.recordError().empty() || stopRequested())
             procedure->abort();
     }
     observer.finishLine();
     m_stepsDone = procedure->stepsDone();
     if (!observer.recordError().empty())
         return failed("recording stopped: " + observer.recordError());
+    if (stopRequested())
+        return failed("interrupted by a signal (SIGINT or SIGTERM) after " + std::to_string(procedure->stepsDone()) + " of " +
+                      std::to_string(procedure->stepCount()) + " steps");
     if (procedure->state() != characterization::ProcedureState::Done)
         return failed(procedure->failureReason().empty() ? std::string("the run was aborted") : procedure->failureReason());
     const auto report = procedure->reportJson(reportPathOf(m_recordingPath));

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -261,4 +262,30 @@ TEST_F(Characterize, ALostConnectionStopsTheRunKeepingTheRecording)
     std::string error;
     ASSERT_TRUE(reader.open(path("report.radrec"), error)) << error;
     EXPECT_GE(reader.frameCount(), 30u);
+}
+
+TEST_F(Characterize, ASignalStopsTheRunKeepingWhatWasMeasured)
+{
+    ASSERT_TRUE(startServer("beam-roof.json"));
+    radar::test::BackgroundProgram p;
+    ASSERT_TRUE(p.start("radar-characterize", {"beam", "--connect", m_server.address(), "--out", path("report.json"),
+                                               "--auto", "--tilt", "0", "--per-node", "20", "--quiet"}));
+    for (int i = 0; i < 200; ++i) {
+        radar::recording::RecordingReader reader;
+        std::string error;
+        if (reader.open(path("report.radrec"), error) && reader.frameCount() >= 60)
+            break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    p.signal(SIGINT);
+    auto r = p.finish(60);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(r.errLines(), 1) << r.err;
+    EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("report.json")));
+    auto again = runProgram("radar-characterize", {"analyse", "--recording", path("report.radrec"), "--out", path("partial.json")});
+    ASSERT_EQ(again.status, 0) << again.err;
+    auto partial = nlohmann::json::parse(radar::test::readFile(path("partial.json")));
+    EXPECT_GE(partial["nodes"].size(), 2u);
+    EXPECT_LT(partial["nodes"].size(), 81u);
 }

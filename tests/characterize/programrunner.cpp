@@ -166,6 +166,12 @@ ProgramResult BackgroundProgram::finish(double timeoutS)
     return r;
 }
 
+void BackgroundProgram::signal(int sig)
+{
+    if (m_pid > 0)
+        ::kill(m_pid, sig);
+}
+
 BackgroundProgram::~BackgroundProgram()
 {
     if (m_pid > 0) {

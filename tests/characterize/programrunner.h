@@ -44,6 +44,7 @@ class BackgroundProgram {
 public:
     bool start(const std::string &program, const std::vector<std::string> &args);
     ProgramResult finish(double timeoutS = 240);
+    void signal(int sig);
     ~BackgroundProgram();
 
 private:
