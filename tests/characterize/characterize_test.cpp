@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <tuple>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -180,16 +181,23 @@ TEST_F(Characterize, MaterialsRecoverTheTableWithinHalfADecibel)
     expectAnalyseReproduces();
 }
 
-TEST_F(Characterize, VisibilityRecoversThePanesAngle)
+TEST_F(Characterize, VisibilityRecoversTheSurfacesAngle)
 {
-    ASSERT_TRUE(startServer("visibility-pane.json")); // glass: visibility 18 deg (scene.md)
-    auto g = run("visibility", {"--auto", "--material", "glass", "--angles", "-40:40:2", "--per-angle", "3"});
-    ASSERT_EQ(g.status, 0) << g.err;
-    auto r = report();
-    expectCommonKeys(r, "visibility");
-    EXPECT_EQ(r["angles"].size(), 41u);
-    EXPECT_NEAR(r["visibility_deg"].get<double>(), 18.0, 3.0);
-    expectAnalyseReproduces();
+    // scene.md: glass 18 deg (a smooth pane), brick 26 deg (a rough wall, whose speckle the
+    // analysis' lobe fit sees through).
+    for (const auto &[scene, material, truth] : {std::tuple{"visibility-pane.json", "glass", 18.0},
+                                                 std::tuple{"visibility-wall.json", "brick", 26.0}}) {
+        ASSERT_TRUE(startServer(scene));
+        fs::remove(path("report.radrec"));
+        auto g = run("visibility", {"--auto", "--material", material, "--angles", "-40:40:2", "--per-angle", "3"});
+        ASSERT_EQ(g.status, 0) << g.err;
+        auto r = report();
+        expectCommonKeys(r, "visibility");
+        EXPECT_EQ(r["angles"].size(), 41u);
+        EXPECT_NEAR(r["visibility_deg"].get<double>(), truth, 3.0) << scene;
+        expectAnalyseReproduces();
+        m_server.kill();
+    }
 }
 
 TEST_F(Characterize, AutoNeedsTheSimulatorAndKnownSamples)
