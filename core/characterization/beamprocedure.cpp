@@ -70,6 +70,8 @@ bool BeamProcedure::checkCollected(const std::vector<Frame> &frames, std::string
     if (!findReflector(frames, geometryOf(m_run.context.config), rangeM, reason))
         return false;
     m_run.checkFrames = frames;
+    for (Frame &f : m_run.checkFrames)
+        f.ifCodes.clear();
     return true;
 }
 

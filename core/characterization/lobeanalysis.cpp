@@ -196,8 +196,10 @@ LobeOverFloorFit fitLobeOverFloor(const std::vector<double> &a, const std::vecto
                     best = g.residual, bestC = c, bestW = w;
             }
     };
-    search(a.front(), a.back(), spacing, spacing, 2.0 * span, spacing);
-    search(bestC - spacing, bestC + spacing, spacing / 20.0, bestW - spacing, bestW + spacing, spacing / 20.0);
+    // At most ~100 x 200 coarse points and 41 x 41 fine ones, whatever the scan's density.
+    const double coarse = std::max(spacing, span / 100.0);
+    search(a.front(), a.back(), coarse, coarse, 2.0 * span, coarse);
+    search(bestC - coarse, bestC + coarse, coarse / 20.0, bestW - coarse, bestW + coarse, coarse / 20.0);
     if (!std::isfinite(best))
         return out;
     const GridFit g = fitAmplitudes(a, p, bestC, bestW);

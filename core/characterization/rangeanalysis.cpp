@@ -165,6 +165,7 @@ RangeReport analyseRange(const RangeRun &run)
                 continue; // nothing detected in this frame: no estimate
             step.measuredM.push_back(k * g.binM);
             step.refinedM.push_back(refined);
+            step.seqs.push_back(f.seq);
         }
         step.meanDb = meanRow(s.frames);
         if (s.trueM > r.minValidM) {

@@ -173,8 +173,8 @@ std::string rangeCsv(const RangeRun &run)
     for (std::size_t s = 0; s < run.steps.size(); ++s) {
         const RangeStepResult &r = rep.steps[s];
         for (std::size_t i = 0; i < r.measuredM.size(); ++i)
-            out << s << ',' << shortestText(r.trueM) << ',' << (i < run.steps[s].frames.size() ? run.steps[s].frames[i].seq : 0)
-                << ',' << shortestText(r.measuredM[i]) << ',' << shortestText(r.refinedM[i]) << '\n';
+            out << s << ',' << shortestText(r.trueM) << ',' << r.seqs[i] << ',' << shortestText(r.measuredM[i]) << ','
+                << shortestText(r.refinedM[i]) << '\n';
     }
     return out.str();
 }

@@ -3,6 +3,7 @@
 // (reportjson.h) prints and the wizards plot. NaN marks a value that could not be determined
 // (a half-power crossing outside the scan, too few points for a fit).
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -70,6 +71,7 @@ struct RangeStepResult {
     double trueM = 0;
     std::vector<double> measuredM;  // one per frame: the detector's peak bin (thesis: maximum)
     std::vector<double> refinedM;   // one per frame: refined below one bin
+    std::vector<std::uint64_t> seqs;  // the frame of each estimate (a frame without one is left out)
     std::vector<float> meanDb;      // mean spectrum of the step (power mean), a row of the image
 };
 
