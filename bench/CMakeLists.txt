@@ -11,3 +11,8 @@ foreach(area sim recording mapping driver)
     target_link_libraries(radar-bench PRIVATE radar_${area})
   endif()
 endforeach()
+# The map view's paint and tile update (widgets/ map view, Qt offscreen).
+if(TARGET radar_widgets)
+  target_sources(radar-bench PRIVATE mapview_bench.cpp)
+  target_link_libraries(radar-bench PRIVATE radar_widgets)
+endif()

@@ -146,14 +146,15 @@ void MapPainter::paintTrail()
     QPointF last(-1e9, -1e9);
     for (const QPointF &w : trail) {
         const QPointF s = m_view.toScreen(w);
-        // Points within a pixel of the last add nothing to see.
-        if (std::abs(s.x() - last.x()) + std::abs(s.y() - last.y()) >= 1.0 || &w == &trail.back()) {
+        // Points within two pixels of the last add nothing to see.
+        if (std::abs(s.x() - last.x()) + std::abs(s.y() - last.y()) >= 2.0 || &w == &trail.back()) {
             line << s;
             last = s;
         }
     }
-    m_p.setRenderHint(QPainter::Antialiasing, true);
-    m_p.setPen(QPen(kTrail, 2));
+    // Aliased: an antialiased wide polyline of thousands of points costs a frame's budget.
+    m_p.setRenderHint(QPainter::Antialiasing, false);
+    m_p.setPen(QPen(kTrail, 2, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
     m_p.drawPolyline(line);
 }
 
