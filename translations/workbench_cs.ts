@@ -1643,4 +1643,911 @@ Enter the first line of its token file:</source>
 Zadejte první řádek jeho souboru s tokenem:</translation>
     </message>
 </context>
+<context>
+    <name>radar::client::QtInstrument</name>
+    <message>
+        <source>the radar client is gone</source>
+        <translation>klient radaru zanikl</translation>
+    </message>
+    <message>
+        <source>declined in the wizard (%1)</source>
+        <translation>odmítnuto v průvodci (%1)</translation>
+    </message>
+    <message>
+        <source>recording stopped: %1</source>
+        <translation>záznam se zastavil: %1</translation>
+    </message>
+</context>
+<context>
+    <name>radar::client::RadarDevices</name>
+    <message>
+        <source>no answer within %1 s</source>
+        <translation>žádná odpověď do %1 s</translation>
+    </message>
+    <message>
+        <source>%1: no client</source>
+        <translation>%1: chybí klient</translation>
+    </message>
+    <message>
+        <source>%1: %2,&quot;%3&quot;</source>
+        <translation>%1: %2,&quot;%3&quot;</translation>
+    </message>
+    <message>
+        <source>%1: *OPC? answered &quot;%2&quot;</source>
+        <translation>%1: *OPC? odpověděl &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <source>the pan-tilt unit's move to pan %1 deg, tilt %2 deg</source>
+        <translation>pohyb otočné hlavice na pan %1°, tilt %2°</translation>
+    </message>
+    <message>
+        <source>the linear stage's move to %1 m</source>
+        <translation>pohyb lineárního posuvu na %1 m</translation>
+    </message>
+    <message>
+        <source>the simulator's sample %1</source>
+        <translation>vzorek simulátoru %1</translation>
+    </message>
+    <message>
+        <source>the simulator's sensor placement (%1)</source>
+        <translation>umístění senzoru v simulátoru (%1)</translation>
+    </message>
+    <message>
+        <source>SIM:SENS? answered &quot;%1&quot;, not four numbers x,y,z,heading</source>
+        <translation>SIM:SENS? odpověděl &quot;%1&quot;, ne čtyři čísla x,y,z,azimut</translation>
+    </message>
+    <message>
+        <source>loading the simulator's scene</source>
+        <translation>načtení scény simulátoru</translation>
+    </message>
+    <message>
+        <source>a frame could not be read: %1</source>
+        <translation>snímek nelze přečíst: %1</translation>
+    </message>
+    <message>
+        <source>collect needs a frame count of at least 1, got %1</source>
+        <translation>sběr potřebuje alespoň 1 snímek, zadáno %1</translation>
+    </message>
+    <message>
+        <source>collecting %1 frames</source>
+        <translation>sběr %1 snímků</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards</name>
+    <message>
+        <source>cannot write the PDF %1</source>
+        <translation>PDF %1 nelze zapsat</translation>
+    </message>
+    <message>
+        <source>Date: %1</source>
+        <translation>Datum: %1</translation>
+    </message>
+    <message>
+        <source>Server: %1</source>
+        <translation>Server: %1</translation>
+    </message>
+    <message>
+        <source>Recording: %1</source>
+        <translation>Záznam: %1</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Výsledky</translation>
+    </message>
+    <message>
+        <source>Configuration (CONFigure:ALL?)</source>
+        <translation>Konfigurace (CONFigure:ALL?)</translation>
+    </message>
+    <message>
+        <source>not determined</source>
+        <translation>neurčeno</translation>
+    </message>
+    <message>
+        <source>not scanned</source>
+        <translation>neměřeno</translation>
+    </message>
+    <message>
+        <source>: half-power width</source>
+        <translation>: šířka v polovině výkonu</translation>
+    </message>
+    <message>
+        <source>: peak at</source>
+        <translation>: maximum v</translation>
+    </message>
+    <message>
+        <source>: Gaussian fit width</source>
+        <translation>: šířka Gaussova fitu</translation>
+    </message>
+    <message>
+        <source>: sidelobes</source>
+        <translation>: postranní laloky</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>žádné</translation>
+    </message>
+    <message>
+        <source>mean %1 cm, std %2 cm, RMS %3 cm over %4 frames</source>
+        <translation>průměr %1 cm, sm. odch. %2 cm, RMS %3 cm z %4 snímků</translation>
+    </message>
+    <message>
+        <source>Reflector range</source>
+        <translation>Vzdálenost odražeče</translation>
+    </message>
+    <message>
+        <source>Nodes measured</source>
+        <translation>Změřené uzly</translation>
+    </message>
+    <message>
+        <source>Horizontal</source>
+        <translation>Vodorovný</translation>
+    </message>
+    <message>
+        <source>Vertical</source>
+        <translation>Svislý</translation>
+    </message>
+    <message>
+        <source>Steps measured</source>
+        <translation>Změřené kroky</translation>
+    </message>
+    <message>
+        <source>Valid band from</source>
+        <translation>Platné pásmo od</translation>
+    </message>
+    <message>
+        <source>Error, maximum bin (thesis)</source>
+        <translation>Chyba, maximální bin (práce)</translation>
+    </message>
+    <message>
+        <source>Error, refined</source>
+        <translation>Chyba, zpřesněná</translation>
+    </message>
+    <message>
+        <source>Calibration fit (refined)</source>
+        <translation>Kalibrační fit (zpřesněný)</translation>
+    </message>
+    <message>
+        <source>measured = %1 × true %2 %3 m (±%4, ±%5 m)</source>
+        <translation>změřená = %1 × skutečná %2 %3 m (±%4, ±%5 m)</translation>
+    </message>
+    <message>
+        <source>Reference (air)</source>
+        <translation>Reference (vzduch)</translation>
+    </message>
+    <message>
+        <source>Sample / reflector at</source>
+        <translation>Vzorek / odražeč v</translation>
+    </message>
+    <message>
+        <source>transmittance %1 dB, reflectivity %2 dB</source>
+        <translation>propustnost %1 dB, odrazivost %2 dB</translation>
+    </message>
+    <message>
+        <source>Material</source>
+        <translation>Materiál</translation>
+    </message>
+    <message>
+        <source>Distance to the spot</source>
+        <translation>Vzdálenost k bodu</translation>
+    </message>
+    <message>
+        <source>Angles measured</source>
+        <translation>Změřené úhly</translation>
+    </message>
+    <message>
+        <source>Visibility angle (-3 dB, full)</source>
+        <translation>Úhel viditelnosti (-3 dB, celý)</translation>
+    </message>
+    <message>
+        <source>Diffuse floor</source>
+        <translation>Difúzní úroveň</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::CharacterizeWizard</name>
+    <message>
+        <source>Characterize: %1</source>
+        <translation>Charakterizace: %1</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::CheckModel</name>
+    <message>
+        <source>Connected to the radar server</source>
+        <translation>Připojeno k serveru radaru</translation>
+    </message>
+    <message>
+        <source>not connected: %1</source>
+        <translation>nepřipojeno: %1</translation>
+    </message>
+    <message>
+        <source>no server</source>
+        <translation>žádný server</translation>
+    </message>
+    <message>
+        <source>Exclusive control (lock) held</source>
+        <translation>Výhradní řízení (zámek) drženo</translation>
+    </message>
+    <message>
+        <source>asking the server</source>
+        <translation>dotaz na server</translation>
+    </message>
+    <message>
+        <source>needs the connection</source>
+        <translation>potřebuje spojení</translation>
+    </message>
+    <message>
+        <source>this workbench holds the lock</source>
+        <translation>zámek drží tento workbench</translation>
+    </message>
+    <message>
+        <source>another connection holds the lock; close it or wait until it lets go, then check again</source>
+        <translation>zámek drží jiné spojení; zavřete ho nebo počkejte, až ho uvolní, a zkontrolujte znovu</translation>
+    </message>
+    <message>
+        <source>Devices present</source>
+        <translation>Zařízení k dispozici</translation>
+    </message>
+    <message>
+        <source>pan-tilt unit found (PTU:PAN, PTU:TILT)</source>
+        <translation>otočná hlavice nalezena (PTU:PAN, PTU:TILT)</translation>
+    </message>
+    <message>
+        <source>no pan-tilt unit (PTU:PAN answers -241): you turn the sensor by hand at every node</source>
+        <translation>chybí otočná hlavice (PTU:PAN odpovídá -241): senzor natočíte v každém uzlu ručně</translation>
+    </message>
+    <message>
+        <source>linear stage found (STAGe:POSition)</source>
+        <translation>lineární posuv nalezen (STAGe:POSition)</translation>
+    </message>
+    <message>
+        <source>no linear stage; the simulator moves the sensor (SIMulation:SENSor)</source>
+        <translation>bez lineárního posuvu; senzor posouvá simulátor (SIMulation:SENSor)</translation>
+    </message>
+    <message>
+        <source>no linear stage (STAGe:POSition answers -241): you move the sensor by hand at every step</source>
+        <translation>chybí lineární posuv (STAGe:POSition odpovídá -241): senzor posunete v každém kroku ručně</translation>
+    </message>
+    <message>
+        <source>the simulator places the samples (SIMulation:SAMPle)</source>
+        <translation>vzorky vkládá simulátor (SIMulation:SAMPle)</translation>
+    </message>
+    <message>
+        <source>you put each sample across the beam by hand</source>
+        <translation>každý vzorek vložíte do svazku ručně</translation>
+    </message>
+    <message>
+        <source>the simulator places the sensor around the spot (SIMulation:SENSor)</source>
+        <translation>senzor kolem bodu rozmisťuje simulátor (SIMulation:SENSor)</translation>
+    </message>
+    <message>
+        <source>you place the sensor at every angle by hand</source>
+        <translation>senzor pro každý úhel umístíte ručně</translation>
+    </message>
+    <message>
+        <source>Surface seen</source>
+        <translation>Povrch viditelný</translation>
+    </message>
+    <message>
+        <source>Target found</source>
+        <translation>Cíl nalezen</translation>
+    </message>
+    <message>
+        <source>measuring</source>
+        <translation>měří se</translation>
+    </message>
+    <message>
+        <source>no echo stands %1 dB above the noise in the band (strongest %2 dB at %3 m); aim the sensor at the target</source>
+        <translation>žádná odezva v pásmu není %1 dB nad šumem (nejsilnější %2 dB v %3 m); namiřte senzor na cíl</translation>
+    </message>
+    <message>
+        <source>strongest echo at %1 m, %2 dB above the noise</source>
+        <translation>nejsilnější odezva v %1 m, %2 dB nad šumem</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::CheckPage</name>
+    <message>
+        <source>Check</source>
+        <translation>Kontrola</translation>
+    </message>
+    <message>
+        <source>Everything the run needs, and what to do when something is missing</source>
+        <translation>Vše, co měření potřebuje, a co dělat, když něco chybí</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>Výsledek</translation>
+    </message>
+    <message>
+        <source>Check again</source>
+        <translation>Zkontrolovat znovu</translation>
+    </message>
+    <message>
+        <source>SYST:LOCK:REQ? failed: %1,&quot;%2&quot;</source>
+        <translation>SYST:LOCK:REQ? selhal: %1,&quot;%2&quot;</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::IntroPage</name>
+    <message>
+        <source>&lt;p&gt;Measures the antenna's beam pattern (thesis 6.1.1): the pan-tilt unit turns the sensor node by node while it looks at a corner reflector, and each node's level is averaged over its frames.&lt;/p&gt;&lt;p&gt;&lt;b&gt;You need&lt;/b&gt; the sensor on a pan-tilt unit and a corner reflector 2-6 m ahead at the sensor's height, with nothing else strong in the beam. Point the sensor at the reflector before you start: the check finds the reflector's range by itself.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Results:&lt;/b&gt; the pan x tilt map, the horizontal and vertical cross-sections (polar), the half-power widths and the sidelobes.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Měří vyzařovací diagram antény (práce 6.1.1): otočná hlavice natáčí senzor uzel po uzlu, zatímco míří na koutový odražeč, a úroveň v každém uzlu se průměruje přes jeho snímky.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Potřebujete&lt;/b&gt; senzor na otočné hlavici a koutový odražeč 2–6 m před ním ve stejné výšce, bez jiných silných odrazů ve svazku. Před startem senzor namiřte na odražeč: kontrola najde jeho vzdálenost sama.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Výsledky:&lt;/b&gt; mapa pan x tilt, vodorovný a svislý řez (polárně), šířky v polovině výkonu a postranní laloky.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Measures range accuracy (thesis 6.1.2): the sensor moves along its boresight towards a fixed target, and at each true range the frames are measured with the thesis' maximum-bin estimator and the refined one.&lt;/p&gt;&lt;p&gt;&lt;b&gt;You need&lt;/b&gt; a corner reflector straight ahead and the distance from the sensor's start to it, measured with a tape. A linear stage moves the sensor where its travel allows; otherwise you move it by hand at each step.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Results:&lt;/b&gt; the response image, estimated against true range, the error histogram, mean, std and RMS error and the calibration fit.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Měří přesnost vzdálenosti (práce 6.1.2): senzor se posouvá podél své osy k pevnému cíli a v každé skutečné vzdálenosti se snímky vyhodnotí odhadem podle maximálního binu z práce i zpřesněným odhadem.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Potřebujete&lt;/b&gt; koutový odražeč přímo před senzorem a vzdálenost od výchozí polohy senzoru k němu, změřenou pásmem. Kde to dovolí jeho zdvih, posouvá senzor lineární posuv; jinak ho v každém kroku posunete ručně.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Výsledky:&lt;/b&gt; obraz odezvy, odhad proti skutečné vzdálenosti, histogram chyb, průměrná, směrodatná a RMS chyba a kalibrační fit.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Measures materials (thesis 6.2.1): first the reflector alone (air), then each sample put across the beam between the sensor and the reflector.&lt;/p&gt;&lt;p&gt;&lt;b&gt;You need&lt;/b&gt; a corner reflector 5 m ahead and the samples, each large enough to cover the beam at 3 m.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Results:&lt;/b&gt; transmittance and reflectivity of each sample (thesis Table 6.1) and the mean spectra overlaid.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Měří materiály (práce 6.2.1): nejprve samotný odražeč (vzduch), pak každý vzorek vložený napříč svazkem mezi senzor a odražeč.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Potřebujete&lt;/b&gt; koutový odražeč 5 m před senzorem a vzorky, každý dost velký, aby ve 3 m zakryl svazek.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Výsledky:&lt;/b&gt; propustnost a odrazivost každého vzorku (tabulka 6.1 práce) a překrytá průměrná spektra.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Measures how visible a flat surface is from oblique angles (thesis 6.2.2): the sensor stays aimed at one spot of the surface and is placed at each angle around it, always at the same distance.&lt;/p&gt;&lt;p&gt;&lt;b&gt;You need&lt;/b&gt; a flat wall or board of the material, and room to place the sensor on a circle around the spot.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Results:&lt;/b&gt; level against angle, the full -3 dB visibility angle and the diffuse floor.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Měří, jak je rovný povrch vidět pod šikmými úhly (práce 6.2.2): senzor zůstává namířený na jeden bod povrchu a pro každý úhel se umístí kolem něj, vždy ve stejné vzdálenosti.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Potřebujete&lt;/b&gt; rovnou stěnu nebo desku z daného materiálu a místo pro senzor na kružnici kolem bodu.&lt;/p&gt;&lt;p&gt;&lt;b&gt;Výsledky:&lt;/b&gt; úroveň v závislosti na úhlu, celý úhel viditelnosti při -3 dB a difúzní úroveň.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>What you need and how to set it up</source>
+        <translation>Co potřebujete a jak to sestavit</translation>
+    </message>
+    <message>
+        <source>Built-in simulator: load the scene &quot;%1&quot; for this procedure and let the simulator do the hand steps (SIMulation:SAMPle, SIMulation:SENSor)</source>
+        <translation>Vestavěný simulátor: načíst pro tuto proceduru scénu &quot;%1&quot; a ruční kroky nechat na simulátoru (SIMulation:SAMPle, SIMulation:SENSor)</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::Menu</name>
+    <message>
+        <source>&amp;Characterize</source>
+        <translation>&amp;Charakterizace</translation>
+    </message>
+    <message>
+        <source>&amp;Beam pattern...</source>
+        <translation>&amp;Vyzařovací diagram...</translation>
+    </message>
+    <message>
+        <source>&amp;Range accuracy...</source>
+        <translation>&amp;Přesnost vzdálenosti...</translation>
+    </message>
+    <message>
+        <source>&amp;Materials...</source>
+        <translation>&amp;Materiály...</translation>
+    </message>
+    <message>
+        <source>&amp;Visibility...</source>
+        <translation>Vi&amp;ditelnost...</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::ParametersModel</name>
+    <message>
+        <source>FROM:TO:STEP or one value</source>
+        <translation>OD:DO:KROK nebo jedna hodnota</translation>
+    </message>
+    <message>
+        <source>1 to 10000 frames</source>
+        <translation>1 až 10000 snímků</translation>
+    </message>
+    <message>
+        <source>Pan angles (deg)</source>
+        <translation>Úhly pan (°)</translation>
+    </message>
+    <message>
+        <source>Tilt angles (deg)</source>
+        <translation>Úhly tilt (°)</translation>
+    </message>
+    <message>
+        <source>Frames per node</source>
+        <translation>Snímků na uzel</translation>
+    </message>
+    <message>
+        <source>Target distance (m)</source>
+        <translation>Vzdálenost cíle (m)</translation>
+    </message>
+    <message>
+        <source>measured from the sensor's start along boresight</source>
+        <translation>měřeno od výchozí polohy senzoru podél osy</translation>
+    </message>
+    <message>
+        <source>True range from (m)</source>
+        <translation>Skutečná vzdálenost od (m)</translation>
+    </message>
+    <message>
+        <source>metres</source>
+        <translation>metry</translation>
+    </message>
+    <message>
+        <source>True range to (m)</source>
+        <translation>Skutečná vzdálenost do (m)</translation>
+    </message>
+    <message>
+        <source>Step (m)</source>
+        <translation>Krok (m)</translation>
+    </message>
+    <message>
+        <source>Frames per step</source>
+        <translation>Snímků na krok</translation>
+    </message>
+    <message>
+        <source>Detector</source>
+        <translation>Detektor</translation>
+    </message>
+    <message>
+        <source>max, threshold or cfar</source>
+        <translation>max, threshold nebo cfar</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Vzorky</translation>
+    </message>
+    <message>
+        <source>names separated by commas</source>
+        <translation>názvy oddělené čárkami</translation>
+    </message>
+    <message>
+        <source>Frames per sample</source>
+        <translation>Snímků na vzorek</translation>
+    </message>
+    <message>
+        <source>Surface material</source>
+        <translation>Materiál povrchu</translation>
+    </message>
+    <message>
+        <source>for the report</source>
+        <translation>pro protokol</translation>
+    </message>
+    <message>
+        <source>Angles (deg)</source>
+        <translation>Úhly (°)</translation>
+    </message>
+    <message>
+        <source>Distance to the spot (m)</source>
+        <translation>Vzdálenost k bodu (m)</translation>
+    </message>
+    <message>
+        <source>Frames per angle</source>
+        <translation>Snímků na úhel</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not an option of %2 followed by a value; use %3</source>
+        <translation>&quot;%1&quot; není volba procedury %2 následovaná hodnotou; použijte %3</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be a number, not &quot;%2&quot;</source>
+        <translation>&quot;%1&quot; musí být číslo, ne &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be a whole number of frames, not &quot;%2&quot;</source>
+        <translation>&quot;%1&quot; musí být celý počet snímků, ne &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is needed: measure the distance from the sensor to the target along boresight</source>
+        <translation>&quot;%1&quot; je nutná: změřte vzdálenost od senzoru k cíli podél osy</translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; must be max, threshold or cfar, not &quot;%2&quot;</source>
+        <translation>&quot;%1&quot; musí být max, threshold nebo cfar, ne &quot;%2&quot;</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>neznámá</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::ParametersPage</name>
+    <message>
+        <source>Parameters</source>
+        <translation>Parametry</translation>
+    </message>
+    <message>
+        <source>The defaults are those of radar-characterize; the run's time follows from them</source>
+        <translation>Výchozí hodnoty jsou stejné jako u radar-characterize; z nich plyne doba měření</translation>
+    </message>
+    <message>
+        <source>The simulator's scene puts the target %1 m ahead of the sensor.</source>
+        <translation>Scéna simulátoru má cíl %1 m před senzorem.</translation>
+    </message>
+    <message>
+        <source>The check saw the strongest echo at %1 m; type the distance you measured with the tape.</source>
+        <translation>Kontrola viděla nejsilnější odezvu v %1 m; zadejte vzdálenost změřenou pásmem.</translation>
+    </message>
+    <message>
+        <source>Steps: %1. The run takes about %2.</source>
+        <translation>Kroků: %1. Měření potrvá asi %2.</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::Procedure</name>
+    <message>
+        <source>Beam pattern</source>
+        <translation>Vyzařovací diagram</translation>
+    </message>
+    <message>
+        <source>Range accuracy</source>
+        <translation>Přesnost vzdálenosti</translation>
+    </message>
+    <message>
+        <source>Materials</source>
+        <translation>Materiály</translation>
+    </message>
+    <message>
+        <source>Visibility</source>
+        <translation>Viditelnost</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::ResultsPage</name>
+    <message>
+        <source>Results</source>
+        <translation>Výsledky</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>Údaj</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Hodnota</translation>
+    </message>
+    <message>
+        <source>Save PDF report...</source>
+        <translation>Uložit protokol PDF...</translation>
+    </message>
+    <message>
+        <source>Save JSON...</source>
+        <translation>Uložit JSON...</translation>
+    </message>
+    <message>
+        <source>Save CSV...</source>
+        <translation>Uložit CSV...</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>JSON (*.json)</source>
+        <translation>JSON (*.json)</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Beam map (pan x tilt)</source>
+        <translation>Mapa svazku (pan x tilt)</translation>
+    </message>
+    <message>
+        <source>Cross-sections through the maximum</source>
+        <translation>Řezy maximem</translation>
+    </message>
+    <message>
+        <source>Horizontal cross-section (polar)</source>
+        <translation>Vodorovný řez (polární)</translation>
+    </message>
+    <message>
+        <source>Horizontal</source>
+        <translation>Vodorovný</translation>
+    </message>
+    <message>
+        <source>Vertical cross-section (polar)</source>
+        <translation>Svislý řez (polární)</translation>
+    </message>
+    <message>
+        <source>Vertical</source>
+        <translation>Svislý</translation>
+    </message>
+    <message>
+        <source>Response image</source>
+        <translation>Obraz odezvy</translation>
+    </message>
+    <message>
+        <source>Estimated against true range</source>
+        <translation>Odhad proti skutečné vzdálenosti</translation>
+    </message>
+    <message>
+        <source>Error histogram</source>
+        <translation>Histogram chyb</translation>
+    </message>
+    <message>
+        <source>Transmittance and reflectivity</source>
+        <translation>Propustnost a odrazivost</translation>
+    </message>
+    <message>
+        <source>Mean spectra</source>
+        <translation>Průměrná spektra</translation>
+    </message>
+    <message>
+        <source>Level against angle</source>
+        <translation>Úroveň v závislosti na úhlu</translation>
+    </message>
+    <message>
+        <source>The run stopped: %1. The steps measured before are shown.</source>
+        <translation>Měření se zastavilo: %1. Zobrazeny jsou dříve změřené kroky.</translation>
+    </message>
+    <message>
+        <source>The run was aborted; the %1 steps measured before are shown.</source>
+        <translation>Měření bylo přerušeno; zobrazeno je %1 dříve změřených kroků.</translation>
+    </message>
+    <message>
+        <source>%1: all %2 steps measured.</source>
+        <translation>%1: změřeny všechny kroky (%2).</translation>
+    </message>
+    <message>
+        <source>Recording: %1</source>
+        <translation>Záznam: %1</translation>
+    </message>
+    <message>
+        <source>%1 - characterization report</source>
+        <translation>%1 – protokol charakterizace</translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 nelze zapsat: %2</translation>
+    </message>
+    <message>
+        <source>nothing was measured</source>
+        <translation>nic nebylo změřeno</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <translation>Uložit</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::RunControlsModel</name>
+    <message>
+        <source>Not started</source>
+        <translation>Nespuštěno</translation>
+    </message>
+    <message>
+        <source>Checking the instrument</source>
+        <translation>Kontrola přístroje</translation>
+    </message>
+    <message>
+        <source>Moving</source>
+        <translation>Pohyb</translation>
+    </message>
+    <message>
+        <source>Collecting frames</source>
+        <translation>Sběr snímků</translation>
+    </message>
+    <message>
+        <source>Analysing</source>
+        <translation>Analýza</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Pozastaveno</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Hotovo</translation>
+    </message>
+    <message>
+        <source>Failed</source>
+        <translation>Selhalo</translation>
+    </message>
+    <message>
+        <source>Aborted</source>
+        <translation>Přerušeno</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::RunPage</name>
+    <message>
+        <source>Run</source>
+        <translation>Měření</translation>
+    </message>
+    <message>
+        <source>The measurement; every frame goes into the run's recording</source>
+        <translation>Měření; každý snímek jde do záznamu běhu</translation>
+    </message>
+    <message>
+        <source>Hand step</source>
+        <translation>Ruční krok</translation>
+    </message>
+    <message>
+        <source>Done</source>
+        <translation>Hotovo</translation>
+    </message>
+    <message>
+        <source>Stop here</source>
+        <translation>Zde skončit</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pozastavit</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Pokračovat</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>Přerušit</translation>
+    </message>
+    <message>
+        <source>Cannot create the run's recording %1: %2</source>
+        <translation>Záznam běhu %1 nelze vytvořit: %2</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3</source>
+        <translation>Krok %1 z %2: %3</translation>
+    </message>
+    <message>
+        <source>Stopped: %1</source>
+        <translation>Zastaveno: %1</translation>
+    </message>
+    <message>
+        <source>%1 - %2 of %3 steps, %4 left</source>
+        <translation>%1 – %2 z %3 kroků, zbývá %4</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::SetupDiagram</name>
+    <message>
+        <source>pan / tilt</source>
+        <translation>pan / tilt</translation>
+    </message>
+    <message>
+        <source>sensor on the pan-tilt unit</source>
+        <translation>senzor na otočné hlavici</translation>
+    </message>
+    <message>
+        <source>corner reflector</source>
+        <translation>koutový odražeč</translation>
+    </message>
+    <message>
+        <source>2-6 m, same height, free space around</source>
+        <translation>2–6 m, stejná výška, volný prostor kolem</translation>
+    </message>
+    <message>
+        <source>sensor on the stage (start)</source>
+        <translation>senzor na posuvu (start)</translation>
+    </message>
+    <message>
+        <source>moved along boresight</source>
+        <translation>posunut podél osy</translation>
+    </message>
+    <message>
+        <source>target</source>
+        <translation>cíl</translation>
+    </message>
+    <message>
+        <source>target distance (tape measure)</source>
+        <translation>vzdálenost cíle (pásmo)</translation>
+    </message>
+    <message>
+        <source>sensor</source>
+        <translation>senzor</translation>
+    </message>
+    <message>
+        <source>sample across the beam</source>
+        <translation>vzorek napříč svazkem</translation>
+    </message>
+    <message>
+        <source>3 m</source>
+        <translation>3 m</translation>
+    </message>
+    <message>
+        <source>2 m</source>
+        <translation>2 m</translation>
+    </message>
+    <message>
+        <source>sensor, aimed at the spot</source>
+        <translation>senzor, namířený na bod</translation>
+    </message>
+    <message>
+        <source>flat surface</source>
+        <translation>rovný povrch</translation>
+    </message>
+    <message>
+        <source>same distance at every angle</source>
+        <translation>stejná vzdálenost pro každý úhel</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::charts</name>
+    <message>
+        <source>Transmittance and reflectivity</source>
+        <translation>Propustnost a odrazivost</translation>
+    </message>
+    <message>
+        <source>transmittance (dB)</source>
+        <translation>propustnost (dB)</translation>
+    </message>
+    <message>
+        <source>reflectivity (dB)</source>
+        <translation>odrazivost (dB)</translation>
+    </message>
+    <message>
+        <source>dB</source>
+        <translation>dB</translation>
+    </message>
+</context>
+<context>
+    <name>radar::wizards::plots</name>
+    <message>
+        <source>level (dB re max)</source>
+        <translation>úroveň (dB vůči max.)</translation>
+    </message>
+    <message>
+        <source>pan (deg)</source>
+        <translation>pan (°)</translation>
+    </message>
+    <message>
+        <source>tilt (deg)</source>
+        <translation>tilt (°)</translation>
+    </message>
+    <message>
+        <source>horizontal (pan)</source>
+        <translation>vodorovně (pan)</translation>
+    </message>
+    <message>
+        <source>vertical (tilt)</source>
+        <translation>svisle (tilt)</translation>
+    </message>
+    <message>
+        <source>angle (deg)</source>
+        <translation>úhel (°)</translation>
+    </message>
+    <message>
+        <source>level (dBFS)</source>
+        <translation>úroveň (dBFS)</translation>
+    </message>
+    <message>
+        <source>range bin (m)</source>
+        <translation>bin vzdálenosti (m)</translation>
+    </message>
+    <message>
+        <source>true range (m)</source>
+        <translation>skutečná vzdálenost (m)</translation>
+    </message>
+    <message>
+        <source>maximum bin (thesis)</source>
+        <translation>maximální bin (práce)</translation>
+    </message>
+    <message>
+        <source>refined</source>
+        <translation>zpřesněný</translation>
+    </message>
+    <message>
+        <source>estimated range (m)</source>
+        <translation>odhadnutá vzdálenost (m)</translation>
+    </message>
+    <message>
+        <source>error (cm)</source>
+        <translation>chyba (cm)</translation>
+    </message>
+    <message>
+        <source>frames</source>
+        <translation>snímky</translation>
+    </message>
+    <message>
+        <source>range (m)</source>
+        <translation>vzdálenost (m)</translation>
+    </message>
+    <message>
+        <source>level</source>
+        <translation>úroveň</translation>
+    </message>
+    <message>
+        <source>incidence angle (deg)</source>
+        <translation>úhel dopadu (°)</translation>
+    </message>
+</context>
 </TS>

@@ -569,4 +569,20 @@ void RadarClient::query(const QString &scpi, std::function<void(bool ok, const Q
     });
 }
 
+void RadarClient::request(const QString &scpi, bool isQuery, RequestDone done)
+{
+    if (d->state != State::Connected) {
+        if (done)
+            done(false, {}, -200, tr("not connected"));
+        return;
+    }
+    QPointer<RadarClient> guard(this);
+    d->send(scpi, isQuery, [guard, done](bool ok, const QByteArray &answer, int code, const QString &error) {
+        if (guard && done)
+            done(ok, answer, code, error);
+    });
+}
+
+bool RadarClient::lockHeld() const { return d->lockHeld; }
+
 } // namespace radar::client

@@ -42,6 +42,11 @@ public:
     void releaseLock();
     void sendCommand(const QString &scpi);
     void query(const QString &scpi, std::function<void(bool ok, const QByteArray &answer, const QString &error)> done);
+    // The plain request under the device API (radardevices.h): no commandFailed signal, the
+    // SCPI error code handed on (-200 when not connected, -100 when the connection went).
+    using RequestDone = std::function<void(bool ok, const QByteArray &answer, int code, const QString &error)>;
+    void request(const QString &scpi, bool isQuery, RequestDone done);
+    bool lockHeld() const;
     quint64 framesReceived() const;
     quint64 framesMissed() const;
 

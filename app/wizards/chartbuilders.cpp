@@ -1,0 +1,94 @@
+#include "chartbuilders.h"
+
+#include <QBarCategoryAxis>
+#include <QBarSeries>
+#include <QBarSet>
+#include <QCoreApplication>
+#include <QLineSeries>
+#include <QPolarChart>
+#include <QValueAxis>
+
+#include <algorithm>
+#include <cmath>
+
+namespace radar::wizards::charts {
+
+namespace {
+QString tr(const char *text)
+{
+    return QCoreApplication::translate("radar::wizards::charts", text);
+}
+
+constexpr double kFloorDb = -40.0;
+
+QChartView *view(QChart *chart, QWidget *parent)
+{
+    chart->setMargins(QMargins(4, 4, 4, 4));
+    auto *v = new QChartView(chart, parent);
+    v->setRenderHint(QPainter::Antialiasing);
+    v->setMinimumSize(300, 260);
+    return v;
+}
+} // namespace
+
+QChartView *polarCrossSection(const characterization::CrossSection &section, const QString &title, QWidget *parent)
+{
+    auto *chart = new QPolarChart;
+    chart->setTitle(title);
+    chart->legend()->hide();
+    auto *series = new QLineSeries;
+    for (std::size_t i = 0; i < section.anglesDeg.size(); ++i) {
+        // The polar angle axis runs 0..360 clockwise from the top: negative angles wrap round.
+        const double a = std::fmod(section.anglesDeg[i] + 360.0, 360.0);
+        series->append(a, std::max(kFloorDb, section.levelsDb[i]));
+    }
+    series->setPen(QPen(QColor(31, 119, 180), 2));
+    chart->addSeries(series);
+    auto *angle = new QValueAxis;
+    angle->setRange(0, 360);
+    angle->setTickCount(13);
+    angle->setLabelFormat(QStringLiteral("%.0f"));
+    auto *radius = new QValueAxis;
+    radius->setRange(kFloorDb, 0);
+    radius->setTickCount(5);
+    radius->setLabelFormat(QStringLiteral("%.0f dB"));
+    chart->addAxis(angle, QPolarChart::PolarOrientationAngular);
+    chart->addAxis(radius, QPolarChart::PolarOrientationRadial);
+    series->attachAxis(angle);
+    series->attachAxis(radius);
+    return view(chart, parent);
+}
+
+QChartView *materialsBars(const characterization::MaterialsReport &report, QWidget *parent)
+{
+    auto *chart = new QChart;
+    chart->setTitle(tr("Transmittance and reflectivity"));
+    auto *trans = new QBarSet(tr("transmittance (dB)"));
+    auto *refl = new QBarSet(tr("reflectivity (dB)"));
+    QStringList names;
+    double lo = 0;
+    for (const auto &s : report.samples) {
+        names << QString::fromStdString(s.name);
+        *trans << s.transmittanceDb;
+        *refl << s.reflectivityDb;
+        lo = std::min({lo, s.transmittanceDb, s.reflectivityDb});
+    }
+    auto *series = new QBarSeries;
+    series->append(trans);
+    series->append(refl);
+    chart->addSeries(series);
+    auto *x = new QBarCategoryAxis;
+    x->append(names);
+    x->setLabelsAngle(-45);
+    auto *y = new QValueAxis;
+    y->setRange(std::floor(lo / 5.0) * 5.0 - 5.0, 0);
+    y->setTitleText(tr("dB"));
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    series->attachAxis(x);
+    series->attachAxis(y);
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    return view(chart, parent);
+}
+
+} // namespace radar::wizards::charts

@@ -1,0 +1,188 @@
+#include "resultspage.h"
+
+#include "chartbuilders.h"
+#include "plotbuilders.h"
+#include "wizardcontext.h"
+
+#include <qcustomplot.h>
+
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+namespace radar::wizards {
+
+using namespace characterization;
+
+ResultsPage::ResultsPage(WizardContext *context, QWidget *parent) : QWizardPage(parent), m_context(context)
+{
+    setTitle(tr("Results"));
+    auto *layout = new QVBoxLayout(this);
+    m_outcome = new QLabel;
+    m_outcome->setWordWrap(true);
+    layout->addWidget(m_outcome);
+    m_grid = new QWidget;
+    new QGridLayout(m_grid);
+    layout->addWidget(m_grid, 1);
+    m_table = new QTableWidget(0, 2);
+    m_table->setHorizontalHeaderLabels({tr("Figure"), tr("Value")});
+    m_table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    m_table->horizontalHeader()->setStretchLastSection(true);
+    m_table->verticalHeader()->hide();
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    auto *buttons = new QHBoxLayout;
+    m_recording = new QLabel;
+    m_recording->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto *pdf = new QPushButton(tr("Save PDF report..."));
+    auto *json = new QPushButton(tr("Save JSON..."));
+    auto *csv = new QPushButton(tr("Save CSV..."));
+    buttons->addWidget(m_recording, 1);
+    buttons->addWidget(pdf);
+    buttons->addWidget(json);
+    buttons->addWidget(csv);
+    layout->addLayout(buttons);
+    connect(pdf, &QPushButton::clicked, this, [this] { exportWithDialog(tr("PDF (*.pdf)"), QStringLiteral(".pdf"), &ResultsPage::exportPdf); });
+    connect(json, &QPushButton::clicked, this, [this] { exportWithDialog(tr("JSON (*.json)"), QStringLiteral(".json"), &ResultsPage::exportJson); });
+    connect(csv, &QPushButton::clicked, this, [this] { exportWithDialog(tr("CSV (*.csv)"), QStringLiteral(".csv"), &ResultsPage::exportCsv); });
+}
+
+void ResultsPage::initializePage()
+{
+    build();
+}
+
+void ResultsPage::addFigure(const QString &caption, QWidget *figure)
+{
+    figure->setToolTip(caption);
+    m_figures.emplace_back(caption, figure);
+}
+
+void ResultsPage::build()
+{
+    for (auto &[caption, w] : m_figures)
+        delete w;
+    m_figures.clear();
+    const AnyReport report = m_context->report();
+    if (auto *b = std::get_if<BeamReport>(&report)) {
+        const auto p = std::get<BeamParams>(m_context->parameters.params());
+        if (p.pan.values().size() > 1 && p.tilt.values().size() > 1) {
+            QCustomPlot *map = plots::newPlot();
+            plots::beamMap(map, *b, p);
+            addFigure(tr("Beam map (pan x tilt)"), map);
+        }
+        QCustomPlot *cs = plots::newPlot();
+        plots::crossSections(cs, *b);
+        addFigure(tr("Cross-sections through the maximum"), cs);
+        if (b->horizontal && b->horizontal->anglesDeg.size() > 1)
+            addFigure(tr("Horizontal cross-section (polar)"), charts::polarCrossSection(*b->horizontal, tr("Horizontal")));
+        if (b->vertical && b->vertical->anglesDeg.size() > 1)
+            addFigure(tr("Vertical cross-section (polar)"), charts::polarCrossSection(*b->vertical, tr("Vertical")));
+    } else if (auto *r = std::get_if<RangeReport>(&report)) {
+        QCustomPlot *image = plots::newPlot(), *est = plots::newPlot(), *hist = plots::newPlot();
+        plots::rangeImage(image, *r);
+        plots::rangeEstimates(est, *r);
+        plots::rangeHistogram(hist, *r);
+        addFigure(tr("Response image"), image);
+        addFigure(tr("Estimated against true range"), est);
+        addFigure(tr("Error histogram"), hist);
+    } else if (auto *m = std::get_if<MaterialsReport>(&report)) {
+        addFigure(tr("Transmittance and reflectivity"), charts::materialsBars(*m));
+        QCustomPlot *spectra = plots::newPlot();
+        plots::materialsSpectra(spectra, *m);
+        addFigure(tr("Mean spectra"), spectra);
+    } else if (auto *v = std::get_if<VisibilityReport>(&report)) {
+        QCustomPlot *levels = plots::newPlot();
+        plots::visibilityLevels(levels, *v);
+        addFigure(tr("Level against angle"), levels);
+    }
+    auto *grid = static_cast<QGridLayout *>(m_grid->layout());
+    const int cells = static_cast<int>(m_figures.size()) + 1;
+    const int columns = cells <= 2 ? 2 : (cells == 4 ? 2 : 3);
+    int i = 0;
+    for (auto &[caption, w] : m_figures) {
+        grid->addWidget(w, i / columns, i % columns);
+        ++i;
+    }
+    grid->addWidget(m_table, i / columns, i % columns);
+    const SummaryRows rows = summaryRows(report);
+    m_table->setRowCount(static_cast<int>(rows.size()));
+    for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
+        m_table->setItem(k, 0, new QTableWidgetItem(rows[static_cast<std::size_t>(k)].first));
+        m_table->setItem(k, 1, new QTableWidgetItem(rows[static_cast<std::size_t>(k)].second));
+    }
+    const Procedure *proc = m_context->runner ? m_context->runner->procedure() : nullptr;
+    QString outcome = procedureTitle(m_context->kind);
+    if (proc && proc->state() == ProcedureState::Failed)
+        outcome = tr("The run stopped: %1. The steps measured before are shown.").arg(QString::fromStdString(proc->failureReason()));
+    else if (proc && proc->state() == ProcedureState::Aborted)
+        outcome = tr("The run was aborted; the %1 steps measured before are shown.").arg(proc->stepsDone());
+    else if (proc)
+        outcome = tr("%1: all %2 steps measured.").arg(procedureTitle(m_context->kind)).arg(proc->stepsDone());
+    m_outcome->setText(outcome);
+    m_recording->setText(tr("Recording: %1").arg(m_context->recording->path()));
+}
+
+bool ResultsPage::exportPdf(const QString &path, QString &error)
+{
+    PdfReport r;
+    r.title = tr("%1 - characterization report").arg(procedureTitle(m_context->kind));
+    r.server = m_context->serverIdentity();
+    r.configJson = QString::fromStdString(m_context->instrument->configJson(0));
+    if (m_context->runner)
+        r.configJson = QString::fromStdString(m_context->runner->procedure()->info().configJson);
+    r.recordingPath = m_context->recording->path();
+    r.rows = summaryRows(m_context->report());
+    r.figures = m_figures;
+    return writePdfReport(path, r, error);
+}
+
+namespace {
+bool saveText(const QString &path, const QByteArray &text, QString &error)
+{
+    QSaveFile f(path);
+    if (f.open(QIODevice::WriteOnly) && f.write(text) == text.size() && f.commit())
+        return true;
+    error = QCoreApplication::translate("radar::wizards::ResultsPage", "cannot write %1: %2").arg(path, f.errorString());
+    return false;
+}
+} // namespace
+
+bool ResultsPage::exportJson(const QString &path, QString &error)
+{
+    if (!m_context->runner) {
+        error = tr("nothing was measured");
+        return false;
+    }
+    const auto json = m_context->runner->procedure()->reportJson(m_context->recording->path().toStdString());
+    return saveText(path, QByteArray::fromStdString(json.dump(2) + "\n"), error);
+}
+
+bool ResultsPage::exportCsv(const QString &path, QString &error)
+{
+    if (!m_context->runner) {
+        error = tr("nothing was measured");
+        return false;
+    }
+    return saveText(path, QByteArray::fromStdString(m_context->runner->procedure()->csv()), error);
+}
+
+void ResultsPage::exportWithDialog(const QString &filter, const QString &suffix, bool (ResultsPage::*write)(const QString &, QString &))
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save"), QString(), filter);
+    if (path.isEmpty())
+        return;
+    if (!path.endsWith(suffix, Qt::CaseInsensitive))
+        path += suffix;
+    QString error;
+    if (!(this->*write)(path, error))
+        QMessageBox::warning(this, tr("Save"), error);
+}
+
+} // namespace radar::wizards

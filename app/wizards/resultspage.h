@@ -1,0 +1,44 @@
+#pragma once
+// The results page: the procedure's figures (QCustomPlot maps, images and histograms; Qt Charts
+// polar cross-sections and the materials' bars), the summary table, and the exports: the PDF
+// report, the JSON report (cli.md's keys) and the CSV of the raw per-step values.
+
+#include "reportpdf.h"
+
+#include <QWizardPage>
+
+class QGridLayout;
+class QLabel;
+class QTableWidget;
+
+namespace radar::wizards {
+
+class WizardContext;
+
+class ResultsPage : public QWizardPage {
+    Q_OBJECT
+public:
+    ResultsPage(WizardContext *context, QWidget *parent = nullptr);
+    void initializePage() override;
+
+    // Each false with `error` (one sentence) when the file cannot be written.
+    bool exportPdf(const QString &path, QString &error);
+    bool exportJson(const QString &path, QString &error);
+    bool exportCsv(const QString &path, QString &error);
+    const std::vector<std::pair<QString, QWidget *>> &figures() const { return m_figures; }
+    QTableWidget *table() const { return m_table; }
+
+private:
+    void build();
+    void addFigure(const QString &caption, QWidget *figure);
+    void exportWithDialog(const QString &filter, const QString &suffix, bool (ResultsPage::*write)(const QString &, QString &));
+
+    WizardContext *m_context;
+    QWidget *m_grid;
+    QTableWidget *m_table;
+    QLabel *m_recording;
+    QLabel *m_outcome;
+    std::vector<std::pair<QString, QWidget *>> m_figures;
+};
+
+} // namespace radar::wizards
