@@ -20,6 +20,8 @@ option(RADAR_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(RADAR_BUILD_BENCH "Build radar-bench (Google Benchmark)" ON)
 
 include(cmake/RadarWarnings.cmake)
+# Install layout (bin, share, share/man): packaging/CMakeLists.txt.
+include(GNUInstallDirs)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
@@ -65,3 +67,8 @@ foreach(part core/characterization core/sim core/recording core/mapping driver w
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# What `cmake --install` puts beside the programs (scenes, man pages, desktop files), and the
+# Debian packages (scripts/package.sh).
+add_subdirectory(packaging)
+include(cmake/RadarPackaging.cmake)

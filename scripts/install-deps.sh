@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the workbench needs, only those that are missing (clang and
-# its runtime only build the protocol fuzzer that the tests run).
+# its runtime only build the protocol fuzzer that the tests run; help2man makes the man pages,
+# desktop-file-utils and appstream check the desktop files: packaging/).
 # Idempotent: a second run installs nothing. Needs root or sudo when something is missing.
 set -euo pipefail
 
@@ -11,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
   clang libclang-rt-14-dev
   locales
+  help2man desktop-file-utils appstream
 )
 
 missing=()

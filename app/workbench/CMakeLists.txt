@@ -36,4 +36,4 @@ qt6_add_lrelease(radar-workbench TS_FILES ${RADAR_TS_FILES} QM_FILES_OUTPUT_VARI
 qt_add_resources(radar-workbench "workbench_translations" PREFIX "/i18n" BASE ${CMAKE_CURRENT_BINARY_DIR} FILES ${RADAR_QM_FILES})
 qt_add_resources(radar-workbench "workbench_resources" PREFIX "/" BASE ${PROJECT_SOURCE_DIR}/resources
   FILES ${PROJECT_SOURCE_DIR}/resources/icons/radar-workbench.svg)
-install(TARGETS radar-workbench RUNTIME DESTINATION bin)
+install(TARGETS radar-workbench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT gui)

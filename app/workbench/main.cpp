@@ -94,6 +94,8 @@ int main(int argc, char **argv)
     QApplication::setOrganizationName(QStringLiteral("radar-workbench"));
     QApplication::setApplicationName(QStringLiteral("radar-workbench"));
     QApplication::setApplicationVersion(QLatin1String(radar::kVersion));
+    // Ties the windows to the installed desktop entry (icon, name) on Wayland and in docks.
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.radarworkbench.Workbench"));
     installTranslators(app, options.language);
 
     Session session;

@@ -151,7 +151,9 @@ void MainWindow::showAbout()
 void MainWindow::showGuide()
 {
     const QString app = QCoreApplication::applicationDirPath();
+    // The build tree, an installed tree (cmake --install, the Debian package), the source tree.
     for (const QString &candidate : {app + "/../docs/user-guide.md", app + "/../../docs/user-guide.md",
+                                     app + "/../share/doc/radar-workbench/user-guide.md",
                                      QStringLiteral(RADAR_WORKBENCH_SOURCE_DIR "/docs/user-guide.md")}) {
         if (QFileInfo(candidate).isReadable()) {
             if (!QDesktopServices::openUrl(QUrl::fromLocalFile(QDir::cleanPath(candidate))))

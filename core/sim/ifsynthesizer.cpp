@@ -82,7 +82,14 @@ namespace detail {
 // Four lanes of doubles (one AVX register, two SSE ones on the plain target).
 using Lanes = double __attribute__((vector_size(32)));
 
-__attribute__((target_clones("arch=x86-64-v3", "default"))) void rotateAndSum(const double *re, const double *im,
+// x86-64 only: elsewhere (the module's ARM) the same vector code is compiled once for the
+// target, which lowers the lanes to its own registers or to scalars (the same arithmetic).
+#if defined(__x86_64__)
+#define RADAR_SIM_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define RADAR_SIM_CLONES
+#endif
+RADAR_SIM_CLONES void rotateAndSum(const double *re, const double *im,
                                                                                 const double *c, const double *sn,
                                                                                 double *__restrict o, int count)
 {

@@ -3,6 +3,7 @@
 #include "scpitoken.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace radar::protocol {
 
@@ -12,6 +13,11 @@ MessageFramer::MessageFramer(std::size_t maxMessage, std::size_t maxSceneMessage
 }
 
 namespace {
+
+// Length digits past this are ignored (far beyond any message limit). Capped so that
+// length * 10 + 9 still fits a 32-bit std::size_t (the module's ARM), where 1 << 40 does not.
+constexpr std::size_t kBlockLengthCap =
+    static_cast<std::size_t>(std::min<std::uint64_t>(std::uint64_t(1) << 40, SIZE_MAX / 10 - 1));
 
 // ASCII only: the server may run under any locale (the workbench embeds it).
 bool isAsciiAlnum(char c)
@@ -100,7 +106,7 @@ void MessageFramer::step(char c)
         break;
     case State::BlockLength:
         if (c >= '0' && c <= '9') {
-            if (m_blockLength < (std::size_t(1) << 40))
+            if (m_blockLength < kBlockLengthCap)
                 m_blockLength = m_blockLength * 10 + static_cast<std::size_t>(c - '0');
             if (--m_digitsLeft == 0) {
                 m_blockLeft = m_blockLength;

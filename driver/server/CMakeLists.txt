@@ -6,7 +6,9 @@ add_library(radar_driver STATIC
   commandmeasure.cpp
   fakebackend.cpp
   framering.cpp
+  installpaths.cpp
   linuxspidevice.cpp
+  listenpolicy.cpp
   motionaxis.cpp
   motiondevices.cpp
   orionregisters.cpp
@@ -35,6 +37,6 @@ radar_set_warnings(radar_driver)
 add_executable(lambda-radard main.cpp)
 target_link_libraries(lambda-radard PRIVATE radar_driver)
 radar_set_warnings(lambda-radard)
-install(TARGETS lambda-radard RUNTIME DESTINATION bin)
+install(TARGETS lambda-radard RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 set_target_properties(radar_driver PROPERTIES AUTOMOC OFF)
 set_target_properties(lambda-radard PROPERTIES AUTOMOC OFF)

@@ -1,6 +1,7 @@
 #include "backend.h"
 
 #include "fakebackend.h"
+#include "installpaths.h"
 #include "simbackend.h"
 #include "spidevbackend.h"
 #ifdef RADAR_HAVE_RECORDING
@@ -24,7 +25,7 @@ std::string adcDevice(const std::string &dds)
 std::unique_ptr<Backend> makeBackend(const BackendOptions &options, std::string &error)
 {
     if (options.kind == "sim") {
-        std::string def = options.sourceDir.empty() ? std::string() : options.sourceDir + "/resources/scenes/default.json";
+        const std::string def = defaultScenePath(programDir(), options.sourceDir);
         return std::make_unique<SimBackend>(options.scenePath, def);
     }
     if (options.kind == "fake")

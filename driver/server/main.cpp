@@ -1,6 +1,7 @@
 // lambda-radard: the radar server (cli.md). Prints "listening on HOST:PORT" when ready, ends
 // cleanly with exit 0 on SIGINT/SIGTERM, 1 on a runtime failure, 2 on bad usage.
 
+#include "listenpolicy.h"
 #include "radarserver.h"
 
 #include "radar/version.h"
@@ -28,6 +29,8 @@ const char *kUsage =
     "                    time (a simulated drive follows its trajectory frame by frame)\n"
     "  --spi-device DEV  spidev: the DDS device (default /dev/spidev1.0; the ADC is DEV's .1)\n"
     "  --quiet           no log lines on stderr\n"
+    "  --require-token-off-loopback  refuse to start on an address other than loopback without\n"
+    "                    --token-file (the service lambda-radard.service passes it)\n"
     "  --help, --version\n";
 
 int usageError(const std::string &what)
@@ -61,6 +64,7 @@ bool parseListen(const std::string &text, radar::server::ServerOptions &o, std::
 int main(int argc, char **argv)
 {
     radar::server::ServerOptions options;
+    bool requireToken = false;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         auto value = [&](std::string &out) {
@@ -104,6 +108,8 @@ int main(int argc, char **argv)
             options.simulatedTime = true;
         } else if (a == "--quiet") {
             options.quiet = true;
+        } else if (a == "--require-token-off-loopback") {
+            requireToken = true;
         } else {
             return usageError("unknown option \"" + a + "\"");
         }
@@ -114,6 +120,14 @@ int main(int argc, char **argv)
         return usageError("--backend replay needs --recording FILE");
     if (!options.recordingPath.empty() && options.backend != "replay")
         return usageError("--recording only applies to --backend replay");
+    if (requireToken) {
+        // One line, so the journal says at once why the service did not start.
+        const std::string refusal = radar::server::openListenRefusal(options.host, options.port, options.tokenFile);
+        if (!refusal.empty()) {
+            std::cerr << "lambda-radard: " << refusal << std::endl;
+            return 2;
+        }
+    }
 
     // Block the signals in every thread; main waits for them synchronously.
     sigset_t set;
