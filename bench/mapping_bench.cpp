@@ -1,6 +1,6 @@
 // The mapping engine at 5 cm cells with a 25 m range: measurements per second (goal: at least
-// 2,000 on one core), against two baselines measured in the same run - a plain pass over the
-// same beam cells (the iteration alone, one add per cell) and the log-odds Bayes filter. The
+// 2,000 on one core, for the thesis' algorithm and the focused one), against two baselines
+// measured in the same run - a plain pass over the same beam cells (the iteration alone, one add per cell) and the log-odds Bayes filter. The
 // main case keeps every beam alive to 25 m (worst case); the *Room cases show a hall drive.
 
 #include "beamiterator.h"
@@ -107,6 +107,9 @@ void BM_MapRadarLine(benchmark::State &state) { mapAll(state, Algorithm::Radar, 
 void BM_MapRadarExactArc(benchmark::State &state) { mapAll(state, Algorithm::Radar, true); }
 void BM_MapLogOdds(benchmark::State &state) { mapAll(state, Algorithm::LogOdds, false); }
 void BM_MapRadarRoom(benchmark::State &state) { mapAll(state, Algorithm::Radar, false, true); }
+// The focused algorithm on the same beams: the bearing fit per echo plus the free carve.
+void BM_MapFocusedLine(benchmark::State &state) { mapAll(state, Algorithm::Focused, false); }
+void BM_MapFocusedRoom(benchmark::State &state) { mapAll(state, Algorithm::Focused, false, true); }
 void BM_MapLogOddsRoom(benchmark::State &state) { mapAll(state, Algorithm::LogOdds, false, true); }
 
 // The baseline: the same beam's cells visited with one add each and no interpretation.
@@ -148,3 +151,5 @@ BENCHMARK(BM_MapRadarLine)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MapRadarExactArc)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MapLogOddsRoom)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MapRadarRoom)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MapFocusedLine)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MapFocusedRoom)->Unit(benchmark::kMicrosecond);

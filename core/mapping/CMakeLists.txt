@@ -1,10 +1,14 @@
 # radar_mapping: the occupancy-grid mapping engine (thesis chapter 5) and its baseline, map
 # output (ROS map_server YAML + PGM, colour PNG) and the map-quality evaluation. No Qt.
+# libpng writes the colour PNG; zlib is what the output tests decode it with.
 find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
 # A static library's private dependencies reach its consumers' link lines, so the imported
-# target must be visible everywhere.
-set_target_properties(ZLIB::ZLIB PROPERTIES IMPORTED_GLOBAL TRUE)
+# targets must be visible everywhere.
+set_target_properties(ZLIB::ZLIB PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)
 add_library(radar_mapping STATIC
+  echobearing.cpp
+  focusedmapper.cpp
   groundtruth.cpp
   idealprofile.cpp
   logoddsmapper.cpp
@@ -23,7 +27,7 @@ add_library(radar::mapping ALIAS radar_mapping)
 target_include_directories(radar_mapping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radar_mapping
   PUBLIC radar_core nlohmann_json::nlohmann_json
-  PRIVATE ZLIB::ZLIB)
+  PRIVATE PNG::PNG)
 radar_set_warnings(radar_mapping)
 # The thesis engine's row passes (radarmapper.cpp) vectorise only when sqrt need not set errno
 # and floating point may not trap: it never does here, and neither option changes a result.

@@ -1,5 +1,6 @@
 #include "mapper.h"
 
+#include "focusedmapper.h"
 #include "logoddsmapper.h"
 #include "numbertext.h"
 #include "radarmapper.h"
@@ -18,10 +19,20 @@ std::optional<Algorithm> parseAlgorithm(std::string_view name)
         return Algorithm::Radar;
     if (name == "logodds")
         return Algorithm::LogOdds;
+    if (name == "focused")
+        return Algorithm::Focused;
     return std::nullopt;
 }
 
-std::string_view toString(Algorithm a) { return a == Algorithm::Radar ? "radar" : "logodds"; }
+std::string_view toString(Algorithm a)
+{
+    switch (a) {
+    case Algorithm::Radar: return "radar";
+    case Algorithm::LogOdds: return "logodds";
+    case Algorithm::Focused: return "focused";
+    }
+    return "radar";
+}
 
 Mapper::Mapper(const MappingParams &params, unsigned gridLayers, float initialOccupancy)
     : m_params(params), m_grid(params.resolutionM, params.tileCells, gridLayers, initialOccupancy),
@@ -61,7 +72,7 @@ bool Mapper::integrate(const Measurement &m, std::string &error)
     beam.halfWidthRad = m_params.beamWidthDeg * std::numbers::pi / 360.0;
     beam.rEnd = m_interpreter.rEnd();
     beam.exactArc = m_params.exactArc;
-    CellBox box = beamBox(beam, m_params.resolutionM);
+    CellBox box = coverage(beam);
     // The sensor's own cell too, so the map always covers the trajectory.
     const int sx = m_grid.worldCell(p.x), sy = m_grid.worldCell(p.y);
     box = {std::min(box.x0, sx), std::min(box.y0, sy), std::max(box.x1, sx), std::max(box.y1, sy)};
@@ -73,8 +84,10 @@ bool Mapper::integrate(const Measurement &m, std::string &error)
     }
     m_grid.ensure(box);
     m_tiles.follow(m_grid);
-    if (m_interpreter.entries() > 0)
+    if (m_interpreter.entries() > 0) {
+        prepare(m);
         update(m_interpreter, beam);
+    }
     m_tiles.mark(box, m_version.load() + 1);
     m_trajectory.push_back(p);
     ++m_count;
@@ -140,6 +153,8 @@ std::unique_ptr<Mapper> makeMapper(Algorithm algorithm, const MappingParams &par
         throw std::invalid_argument(e);
     if (algorithm == Algorithm::Radar)
         return std::make_unique<RadarMapper>(params);
+    if (algorithm == Algorithm::Focused)
+        return std::make_unique<FocusedMapper>(params);
     return std::make_unique<LogOddsMapper>(params);
 }
 

@@ -21,8 +21,8 @@
 
 namespace radar::mapping {
 
-enum class Algorithm { Radar, LogOdds };
-std::optional<Algorithm> parseAlgorithm(std::string_view name); // "radar", "logodds"
+enum class Algorithm { Radar, LogOdds, Focused };
+std::optional<Algorithm> parseAlgorithm(std::string_view name); // "radar", "logodds", "focused"
 std::string_view toString(Algorithm a);
 
 class Mapper {
@@ -53,6 +53,10 @@ public:
 
 protected:
     Mapper(const MappingParams &params, unsigned gridLayers, float initialOccupancy);
+    // Called with the raw measurement just before update() (the focused algorithm keeps views).
+    virtual void prepare(const Measurement &) {}
+    // The world cells a measurement may touch (the grid grows to hold them first).
+    virtual CellBox coverage(const BeamShape &beam) const { return beamBox(beam, m_params.resolutionM); }
     virtual void update(const ProfileInterpreter &profile, const BeamShape &beam) = 0;
     // Fills the layers for the snapshot's region (origin, width, height already set).
     virtual void fillLayers(MapSnapshot &s, unsigned layers) const = 0;

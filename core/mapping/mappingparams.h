@@ -46,6 +46,31 @@ struct MappingParams {
     double clampMin = 0.12;
     double clampMax = 0.97;
 
+    // The focused algorithm (docs/mapping.md, "Focused"): each echo's bearing from the recent
+    // views (amplitude comparison over the sweep and the drive), evidence in log-odds.
+    int focusHistory = 48;             // recent views kept for the bearing fit
+    double focusHistoryStepDeg = 1.0;  // a view is kept when the heading moved this much ...
+    double focusHistoryStepM = 0.02;   // ... or the sensor this far since the last one kept
+    double focusCandidateStepDeg = 1.0;// bearing candidates across the beam
+    double focusSpan = 1.6;            // ... out to this many half widths (strong echoes show beyond it)
+    double focusResidualDb = 4.0;      // level misfit expected of views that do not agree
+    int focusMaxTargets = 6;           // strongest targets per measurement placed
+    double focusMinViews = 4;          // views that had the echo in their beam before it is placed
+    double focusAmbiguity = 0.3;       // bearings within this fraction of the best misfit share the echo
+    double focusAngularSigmaDeg = 1.0; // smallest footprint of a placed echo across the beam
+    double focusSharpDeg = 8.0;        // an echo placed over a wider span of bearings weighs less
+    double focusHitLogOdds = 0.6;      // occupied evidence of one new view of an echo
+    double focusFreeLogOdds = 0.25;    // free evidence of one new view in front of the first echo
+    double focusFreeMarginM = 0.3;     // free space ends this far before the first echo
+    double focusPassDb = -8.0;         // two-way loss through each echo (brick, Table 6.1)
+    double focusNormalDeg = 13.0;      // a miss this far from a cell's normal counts half
+    double focusLevelSpanDb = 30.0;    // echoes this much above the profile's median count fully
+    double focusStrongDb = 25.0;       // a bin this much above the median ends the free carve
+    double focusNoveltyM = 0.02;       // a view counts fully when the sensor moved this far ...
+    double focusNoveltyDeg = 2.0;      // ... or turned this much since the last one
+    double focusClampMin = 0.12;       // log-odds bounds (as probabilities)
+    double focusClampMax = 0.97;
+
     int directionBins() const;      // ceil(360 / directionBinDeg)
     double stepM() const { return interpolationStepM > 0 ? interpolationStepM : resolutionM / 2; }
 };

@@ -1,8 +1,9 @@
 #include "pngwriter.h"
 
-#include <zlib.h>
+#include <png.h>
 
 #include <cerrno>
+#include <csetjmp>
 #include <cstring>
 #include <fstream>
 
@@ -10,52 +11,55 @@ namespace radar::mapping {
 
 namespace {
 
-void put32(std::vector<std::uint8_t> &out, std::uint32_t v)
+void appendBytes(png_structp png, png_bytep data, png_size_t length)
 {
-    for (int s = 24; s >= 0; s -= 8)
-        out.push_back(static_cast<std::uint8_t>(v >> s));
+    auto *out = static_cast<std::vector<std::uint8_t> *>(png_get_io_ptr(png));
+    out->insert(out->end(), data, data + length);
 }
 
-void chunk(std::vector<std::uint8_t> &out, const char type[4], const std::vector<std::uint8_t> &data)
-{
-    put32(out, static_cast<std::uint32_t>(data.size()));
-    const std::size_t start = out.size();
-    out.insert(out.end(), type, type + 4);
-    out.insert(out.end(), data.begin(), data.end());
-    const uLong crc = crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start));
-    put32(out, static_cast<std::uint32_t>(crc));
-}
+void noFlush(png_structp) {}
 
 } // namespace
 
 std::vector<std::uint8_t> encodePng(const RgbImage &image)
 {
-    std::vector<std::uint8_t> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    std::vector<std::uint8_t> ihdr;
-    put32(ihdr, static_cast<std::uint32_t>(image.width));
-    put32(ihdr, static_cast<std::uint32_t>(image.height));
-    ihdr.insert(ihdr.end(), {8, 2, 0, 0, 0}); // 8 bits, RGB, deflate, adaptive filter, no interlace
-    chunk(out, "IHDR", ihdr);
-    // Each row starts with its filter type (0: none).
-    const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
-    std::vector<std::uint8_t> raw;
-    raw.reserve((stride + 1) * image.height);
-    for (int y = 0; y < image.height; ++y) {
-        raw.push_back(0);
-        raw.insert(raw.end(), image.rgb.begin() + y * stride, image.rgb.begin() + (y + 1) * stride);
+    // libpng into memory: 8-bit RGB, no interlace, rows unfiltered (map images are flat areas
+    // of few colours, which deflate packs well as they are).
+    std::vector<std::uint8_t> out;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    if (!png)
+        return {};
+    png_infop info = png_create_info_struct(png);
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        return {};
     }
-    uLongf size = compressBound(static_cast<uLong>(raw.size()));
-    std::vector<std::uint8_t> idat(size);
-    compress2(idat.data(), &size, raw.data(), static_cast<uLong>(raw.size()), 6);
-    idat.resize(size);
-    chunk(out, "IDAT", idat);
-    chunk(out, "IEND", {});
+    if (setjmp(png_jmpbuf(png))) { // libpng reports its errors by longjmp
+        png_destroy_write_struct(&png, &info);
+        return {};
+    }
+    png_set_write_fn(png, &out, appendBytes, noFlush);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
+                 PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+    png_set_compression_level(png, 6);
+    png_write_info(png, info);
+    const std::size_t stride = static_cast<std::size_t>(image.width) * 3;
+    for (int y = 0; y < image.height; ++y)
+        png_write_row(png, const_cast<png_bytep>(image.rgb.data() + y * stride));
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
     return out;
 }
 
 bool writePng(const RgbImage &image, const std::string &path, std::string &error)
 {
     const std::vector<std::uint8_t> bytes = encodePng(image);
+    if (bytes.empty()) {
+        error = path + ": the image could not be encoded as PNG (" + std::to_string(image.width) + " x "
+                + std::to_string(image.height) + " pixels)";
+        return false;
+    }
     std::ofstream f(path, std::ios::binary | std::ios::trunc);
     if (!f) {
         error = path + ": cannot create the file (" + std::strerror(errno) + ")";

@@ -1,5 +1,5 @@
 #pragma once
-// Minimal PNG encoder (8-bit RGB, zlib deflate) for the people-facing map image.
+// PNG output (8-bit RGB, through libpng) for the people-facing map image.
 
 #include <cstdint>
 #include <string>

@@ -9,6 +9,7 @@ radar_add_test_suite(mapping_tests
     quality_test.cpp
     radarmap_test.cpp
     update_test.cpp
+    focused_test.cpp
   LIBS radar_mapping radar_sim radar_recording ZLIB::ZLIB Threads::Threads)
 if(TARGET radar-map)
   add_dependencies(mapping_tests radar-map)

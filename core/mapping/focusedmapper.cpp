@@ -1,0 +1,303 @@
+#include "focusedmapper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace radar::mapping {
+
+namespace {
+
+float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
+
+constexpr int kDirSteps = 256; // |cos phi| table resolution
+
+} // namespace
+
+FocusedMapper::FocusedMapper(const MappingParams &params)
+    : Mapper(params, MapGrid::Occupancy | MapGrid::Normals | MapGrid::Scanned, 0.0f),
+      m_history(static_cast<std::size_t>(params.focusHistory), params.focusHistoryStepDeg * std::numbers::pi / 180.0,
+                params.focusHistoryStepM),
+      m_lMin(logit(params.focusClampMin)), m_lMax(logit(params.focusClampMax))
+{
+    m_bearing.halfWidthRad = params.beamWidthDeg * std::numbers::pi / 360.0;
+    m_bearing.spanRad = m_bearing.halfWidthRad * params.focusSpan;
+    m_bearing.stepRad = params.focusCandidateStepDeg * std::numbers::pi / 180.0;
+    m_bearing.residualDb = params.focusResidualDb;
+    m_bearing.rangeMinM = params.rangeMinM;
+    m_bearing.rangeMaxM = params.rangeMaxM;
+    m_bearing.ambiguity = params.focusAmbiguity;
+    // A miss weighs by the echo a surface with the cell's normal would have given at that
+    // incidence: half at focusNormalDeg, the specular lobe's shape (thesis 6.2.2).
+    const double half = params.focusNormalDeg * std::numbers::pi / 180.0;
+    m_dirWeight.resize(kDirSteps + 1);
+    for (int k = 0; k <= kDirSteps; ++k) {
+        const double phi = std::acos(double(k) / kDirSteps);
+        m_dirWeight[k] = static_cast<float>(std::exp(-std::numbers::ln2 * (phi / half) * (phi / half)));
+    }
+}
+
+void FocusedMapper::prepare(const Measurement &m) { m_measurement = &m; }
+
+CellBox FocusedMapper::coverage(const BeamShape &beam) const
+{
+    // The whole circular sector (cells are iterated by their true distance), a little wider for
+    // the footprint of an echo placed at the beam's edge.
+    BeamShape b = beam;
+    b.exactArc = true;
+    b.halfWidthRad = std::min(1.4, beam.halfWidthRad * m_params.focusSpan + 3 * m_params.focusAngularSigmaDeg * std::numbers::pi / 180.0);
+    b.rEnd = beam.rEnd + 2 * m_params.resolutionM;
+    return beamBox(b, m_params.resolutionM);
+}
+
+double FocusedMapper::novelty(const SensorPose &pose)
+{
+    // A view repeats the last one unless the sensor moved or turned: a turn in place at the
+    // module's 250 frames/s would otherwise count the same view hundreds of times.
+    if (!m_haveLast) {
+        m_haveLast = true;
+        m_last = pose;
+        return 1.0;
+    }
+    const double moved = std::hypot(pose.x - m_last.x, pose.y - m_last.y);
+    const double turned = std::abs(std::remainder(pose.headingDeg - m_last.headingDeg, 360.0));
+    m_last = pose;
+    return std::min(1.0, moved / m_params.focusNoveltyM + turned / m_params.focusNoveltyDeg);
+}
+
+void FocusedMapper::findTargets(const ProfileInterpreter &profile)
+{
+    // Targets as the thesis finds them (runs of sharpened bins above T); each one's range and
+    // level from the parabola through its strongest raw bin and the two beside it.
+    const Measurement &m = *m_measurement;
+    const std::vector<float> &sharp = profile.sharpened();
+    const int bins = static_cast<int>(m.db.size());
+    const int first = static_cast<int>(std::ceil(m_params.rangeMinM / m.binM - 1e-9));
+    const int last = std::min(bins - 1, static_cast<int>(std::floor(m_params.rangeMaxM / m.binM + 1e-9)));
+    m_targets.clear();
+    const float T = static_cast<float>(m_params.thresholdDb);
+    // The profile's median level: what an empty bin reads (noise and clutter), the reference
+    // for how strong an echo is and where the beam's first strong return lies.
+    m_zones.clear();
+    m_refDb = -200;
+    if (last < first)
+        return;
+    std::vector<float> levels(m.db.begin() + first, m.db.begin() + last + 1);
+    std::nth_element(levels.begin(), levels.begin() + levels.size() / 2, levels.end());
+    m_refDb = levels[levels.size() / 2];
+    // Echo zones for the free carve: the targets, and any run of bins that reads strong even
+    // where sharpening does not lift it above T (a wall near the band edge, a wide return).
+    const double strong = m_refDb + m_params.focusStrongDb;
+    for (int i = std::max(0, first); i <= last; ++i) {
+        const bool hit = m.db[i] > strong || sharp[i] > T;
+        if (!hit)
+            continue;
+        const int start = i;
+        while (i + 1 <= last && (m.db[i + 1] > strong || sharp[i + 1] > T))
+            ++i;
+        m_zones.push_back({start, i});
+        // One target per zone, at its strongest raw bin (parabola through it and its neighbours).
+        int peak = start;
+        for (int k = start; k <= i; ++k)
+            if (m.db[k] > m.db[peak])
+                peak = k;
+        Target t;
+        t.firstBin = start;
+        t.lastBin = i;
+        double offset = 0, level = m.db[peak];
+        if (peak > 0 && peak + 1 < bins) {
+            const double a = m.db[peak - 1], b = m.db[peak], c = m.db[peak + 1];
+            const double den = a - 2 * b + c;
+            if (den < 0) {
+                offset = std::clamp(0.5 * (a - c) / den, -0.5, 0.5);
+                level = b - 0.25 * (a - c) * offset;
+            }
+        }
+        t.rangeM = (peak + offset) * m.binM;
+        t.levelDb = level;
+        float best = sharp[start];
+        for (int k = start; k <= i; ++k)
+            best = std::max(best, sharp[k]);
+        t.sharpDb = best;
+        m_targets.push_back(t);
+    }
+}
+
+void FocusedMapper::buildFreeTable(const ProfileInterpreter &, double rEnd)
+{
+    // Free evidence by range: full in front of the first echo, times the two-way transmission
+    // through every echo passed (walls let some power through, brick -8 dB), none within the
+    // margin around an echo and none behind the last one. The floor is the same fraction of the
+    // free bound: behind a wall nothing becomes confidently free.
+    const MappingParams &P = m_params;
+    const double binM = m_measurement->binM;
+    m_freeStep = 0.5 * P.resolutionM;
+    const int count = static_cast<int>(std::ceil(rEnd / m_freeStep)) + 2;
+    m_freeW.assign(static_cast<std::size_t>(count), 0.0f);
+    m_freeFloor.assign(static_cast<std::size_t>(count), 0.0f);
+    const double pass = std::pow(10.0, P.focusPassDb / 10.0), margin = P.focusFreeMarginM;
+    const int N = static_cast<int>(m_zones.size());
+    for (int e = 0; e < count; ++e) {
+        const double d = e * m_freeStep;
+        if (d < P.rangeMinM || d > rEnd)
+            continue;
+        int passed = 0;
+        bool near = false;
+        for (const auto &[b0, b1] : m_zones) {
+            near |= d >= b0 * binM - margin && d <= b1 * binM + margin;
+            passed += d > b1 * binM + margin;
+        }
+        if (near || (N > 0 && passed == N))
+            continue;
+        const double f = std::pow(pass, passed);
+        m_freeW[e] = static_cast<float>(P.focusFreeLogOdds * f);
+        m_freeFloor[e] = static_cast<float>(m_lMin * f);
+    }
+}
+
+void FocusedMapper::carveFree(const BeamShape &beam)
+{
+    BeamShape b = beam;
+    b.exactArc = true;
+    float *L = m_grid.occupancy().data();
+    const float *nx = m_grid.normalX().data(), *ny = m_grid.normalY().data();
+    std::uint16_t *seen = m_grid.scanned().data();
+    const float ux = static_cast<float>(std::cos(b.headingRad)), uy = static_cast<float>(std::sin(b.headingRad));
+    const float tanH = static_cast<float>(std::tan(b.halfWidthRad)), res = static_cast<float>(m_grid.resolution());
+    const float rEnd2 = static_cast<float>(b.rEnd * b.rEnd), invStep = static_cast<float>(1.0 / m_freeStep);
+    const float nu = static_cast<float>(m_nu);
+    const int entries = static_cast<int>(m_freeW.size());
+    forEachBeamRow(m_grid, b, [&](std::size_t first, int count, float dx0, float dy) {
+        for (int k = 0; k < count; ++k) {
+            const float dx = dx0 + static_cast<float>(k) * res;
+            const float along = dx * ux + dy * uy, cross = ux * dy - uy * dx;
+            const float d2 = dx * dx + dy * dy;
+            if (along <= 0.0f || std::abs(cross) > along * tanH || d2 > rEnd2)
+                continue;
+            const std::size_t c = first + static_cast<std::size_t>(k);
+            seen[c] = 1;
+            const float d = std::sqrt(d2);
+            const int e = static_cast<int>(d * invStep + 0.5f);
+            if (e >= entries || m_freeW[e] <= 0.0f)
+                continue;
+            float w = m_freeW[e] * nu;
+            const float n2 = nx[c] * nx[c] + ny[c] * ny[c];
+            if (n2 > 0.0f) {
+                const float cs = std::abs(nx[c] * dx + ny[c] * dy) / (d * std::sqrt(n2));
+                w *= m_dirWeight[static_cast<int>(std::min(cs, 1.0f) * kDirSteps)];
+            }
+            const float floor = m_freeFloor[e];
+            if (L[c] > floor)
+                L[c] = std::max(L[c] - w, floor);
+        }
+    });
+}
+
+void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingFit &fit, double weight)
+{
+    // The echo's footprint: its range (a few cm deep) across the bearings the views agree on,
+    // falling off with a Gaussian of focusAngularSigmaDeg beyond them.
+    const double sa = m_params.focusAngularSigmaDeg * std::numbers::pi / 180.0;
+    const double sr = 0.75 * m_params.resolutionM;
+    const double lo = fit.lowRad - 2.5 * sa, hi = fit.highRad + 2.5 * sa;
+    const double r0 = std::max(0.0, t.rangeM - 2.5 * sr), r1 = t.rangeM + 2.5 * sr;
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    const int steps = std::max(2, static_cast<int>(std::ceil((hi - lo) / 0.05)));
+    for (int k = 0; k <= steps; ++k) {
+        const double a = beam.headingRad + lo + (hi - lo) * k / steps;
+        for (double r : {r0, r1}) {
+            x0 = std::min(x0, beam.sx + r * std::cos(a));
+            x1 = std::max(x1, beam.sx + r * std::cos(a));
+            y0 = std::min(y0, beam.sy + r * std::sin(a));
+            y1 = std::max(y1, beam.sy + r * std::sin(a));
+        }
+    }
+    const double res = m_grid.resolution();
+    const int cx0 = std::max(m_grid.originX(), static_cast<int>(std::floor(x0 / res)));
+    const int cy0 = std::max(m_grid.originY(), static_cast<int>(std::floor(y0 / res)));
+    const int cx1 = std::min(m_grid.originX() + m_grid.width() - 1, static_cast<int>(std::floor(x1 / res)));
+    const int cy1 = std::min(m_grid.originY() + m_grid.height() - 1, static_cast<int>(std::floor(y1 / res)));
+    float *L = m_grid.occupancy().data(), *nx = m_grid.normalX().data(), *ny = m_grid.normalY().data();
+    std::uint16_t *seen = m_grid.scanned().data();
+    const double hit = m_params.focusHitLogOdds * weight;
+    for (int cy = cy0; cy <= cy1; ++cy)
+        for (int cx = cx0; cx <= cx1; ++cx) {
+            const double dx = (cx + 0.5) * res - beam.sx, dy = (cy + 0.5) * res - beam.sy;
+            const double d = std::hypot(dx, dy);
+            if (d <= 0)
+                continue;
+            const double psi = std::remainder(std::atan2(dy, dx) - beam.headingRad, 2 * std::numbers::pi);
+            const double outside = psi < fit.lowRad ? fit.lowRad - psi : (psi > fit.highRad ? psi - fit.highRad : 0.0);
+            const double zr = (d - t.rangeM) / sr, za = outside / sa;
+            const double w = std::exp(-0.5 * (zr * zr + za * za));
+            if (w < 0.05)
+                continue;
+            const std::size_t c = m_grid.index(cx, cy);
+            L[c] = static_cast<float>(std::min<double>(L[c] + hit * w, m_lMax));
+            nx[c] -= static_cast<float>(w * dx / d);
+            ny[c] -= static_cast<float>(w * dy / d);
+            seen[c] = 1;
+        }
+}
+
+void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &beam)
+{
+    const Measurement &m = *m_measurement;
+    const MappingParams &P = m_params;
+    m_nu = novelty(m.pose);
+    findTargets(profile);
+    buildFreeTable(profile, beam.rEnd);
+    if (m_nu > 0)
+        carveFree(beam);
+    m_placed.clear();
+    if (m_nu > 0) {
+        // The strongest targets first; weak ones beyond focusMaxTargets are left unplaced.
+        std::vector<const Target *> order;
+        for (const Target &t : m_targets)
+            order.push_back(&t);
+        std::sort(order.begin(), order.end(), [](const Target *a, const Target *b) { return a->levelDb > b->levelDb; });
+        if (order.size() > static_cast<std::size_t>(P.focusMaxTargets))
+            order.resize(static_cast<std::size_t>(P.focusMaxTargets));
+        for (const Target *t : order) {
+            const BearingFit fit = fitBearing(m_history, m.pose, t->rangeM, t->levelDb, m_bearing, m_scores);
+            // Placed only where enough views had it in their beam and they agree better than the
+            // prior does (misfit below residualDb^2).
+            if (fit.atEdge || fit.views < P.focusMinViews || -fit.agreement >= P.focusResidualDb * P.focusResidualDb)
+                continue;
+            const double level = std::clamp((t->levelDb - m_refDb) / P.focusLevelSpanDb, 0.1, 1.0);
+            // An echo the views cannot pin down shares its weight over the bearings they allow:
+            // a point seen from one place is spread thin, a wall seen along its length adds up.
+            const double sa = P.focusAngularSigmaDeg * std::numbers::pi / 180.0;
+            const double width = fit.highRad - fit.lowRad + 2 * sa;
+            const double w = m_nu * level * std::min(1.0, P.focusSharpDeg * std::numbers::pi / 180.0 / width);
+            place(beam, *t, fit, w);
+            m_placed.push_back({t->rangeM, fit.bearingRad, fit.lowRad, fit.highRad, w, level, fit.agreement, fit.views});
+        }
+    }
+    const int first = static_cast<int>(std::ceil(P.rangeMinM / m.binM - 1e-9));
+    const int last = std::min(static_cast<int>(m.db.size()) - 1, static_cast<int>(std::floor(P.rangeMaxM / m.binM + 1e-9)));
+    m_history.offer(m.pose, m.db, m.binM, first, last);
+}
+
+void FocusedMapper::fillLayers(MapSnapshot &s, unsigned layers) const
+{
+    if (layers & Occupancy)
+        copyRegion(m_grid.occupancy(), s.occupancy, s,
+                   [](float l) { return static_cast<float>(1.0 / (1.0 + std::exp(-double(l)))); });
+    if (layers & Directions)
+        copyRegion(m_grid.scanned(), s.directions, s, [](std::uint16_t b) { return static_cast<std::uint8_t>(b); });
+    if (layers & Normals) {
+        // The accumulated normal as a unit vector (0, 0 where no echo was placed).
+        copyRegion(m_grid.normalX(), s.normalX, s, [](float v) { return v; });
+        copyRegion(m_grid.normalY(), s.normalY, s, [](float v) { return v; });
+        for (std::size_t i = 0; i < s.normalX.size(); ++i) {
+            const float n = std::hypot(s.normalX[i], s.normalY[i]);
+            if (n > 0) {
+                s.normalX[i] /= n;
+                s.normalY[i] /= n;
+            }
+        }
+    }
+}
+
+} // namespace radar::mapping

@@ -1,0 +1,63 @@
+#pragma once
+// The focused algorithm (docs/mapping.md, "Focused"): puts each echo where it came from
+// instead of across the whole 26 deg beam. Each target's bearing is fitted against the recent
+// views (echobearing.h); its occupied evidence goes only there, scaled by its level and by how
+// new the view is (a turn in place repeats one view many times); free evidence is carved up to
+// the first echo, attenuated through each echo the beam passed, bounded by that attenuation,
+// and weighted by the cell's normal (a miss at a grazing angle says nothing about a wall).
+// Cells keep log-odds, the accumulated normal and whether they were seen.
+
+#include "echobearing.h"
+#include "mapper.h"
+
+#include <utility>
+#include <vector>
+
+namespace radar::mapping {
+
+class FocusedMapper : public Mapper {
+public:
+    explicit FocusedMapper(const MappingParams &params);
+    Algorithm algorithm() const override { return Algorithm::Focused; }
+
+    // One placed echo of the last measurement (for tests and the docs' figures).
+    struct Placed {
+        double rangeM = 0, bearingRad = 0, lowRad = 0, highRad = 0, weight = 0, level = 0, agreement = 0;
+        int views = 0;
+    };
+    const std::vector<Placed> &lastPlaced() const { return m_placed; }
+
+protected:
+    void prepare(const Measurement &m) override;
+    CellBox coverage(const BeamShape &beam) const override;
+    void update(const ProfileInterpreter &profile, const BeamShape &beam) override;
+    void fillLayers(MapSnapshot &s, unsigned layers) const override;
+
+private:
+    struct Target {
+        int firstBin = 0, lastBin = 0;
+        double rangeM = 0, levelDb = 0, sharpDb = 0;
+    };
+    void findTargets(const ProfileInterpreter &profile);
+    void buildFreeTable(const ProfileInterpreter &profile, double rEnd);
+    void carveFree(const BeamShape &beam);
+    void place(const BeamShape &beam, const Target &t, const BearingFit &fit, double weight);
+    double novelty(const SensorPose &pose);
+
+    const Measurement *m_measurement = nullptr;
+    ViewHistory m_history;
+    BearingOptions m_bearing;
+    std::vector<Target> m_targets;
+    std::vector<std::pair<int, int>> m_zones; // bins of echoes the free carve stops at
+    double m_refDb = -200;
+    std::vector<Placed> m_placed;
+    std::vector<double> m_scores;
+    std::vector<float> m_freeW, m_freeFloor, m_dirWeight; // per range step; per |cos phi| step
+    double m_freeStep = 0;
+    double m_nu = 1;
+    bool m_haveLast = false;
+    SensorPose m_last;
+    float m_lMin, m_lMax;
+};
+
+} // namespace radar::mapping
