@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   qt6-base-dev qt6-charts-dev libqt6opengl6-dev qt6-tools-dev qt6-l10n-tools qt6-tools-dev-tools
-  libqcustomplot-dev libfftw3-dev libeigen3-dev nlohmann-json3-dev libsqlite3-dev libhdf5-dev
+  libqcustomplot-dev libfftw3-dev libeigen3-dev nlohmann-json3-dev libsqlite3-dev libhdf5-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth
   clang libclang-rt-14-dev
   locales
