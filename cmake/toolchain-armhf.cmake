@@ -22,10 +22,12 @@ set(CMAKE_IGNORE_PATH /usr/lib/x86_64-linux-gnu /lib/x86_64-linux-gnu /usr/inclu
 set(ENV{PKG_CONFIG_LIBDIR} /usr/lib/${RADAR_CROSS_TRIPLET}/pkgconfig:/usr/share/pkgconfig)
 set(ENV{PKG_CONFIG_PATH} "")
 
-# Test discovery, man pages and ctest run the armhf programs through the emulator.
+# Test discovery, man pages and ctest run the armhf programs through the emulator. No -L: the
+# armhf libc is the multiarch libc6:armhf in /lib; with -L /usr/arm-linux-gnueabihf (the cross
+# toolchain's copy) every program that starts a thread crashes in qemu-arm 7.2.
 find_program(RADAR_QEMU_ARM qemu-arm)
 if(RADAR_QEMU_ARM)
-  set(CMAKE_CROSSCOMPILING_EMULATOR ${RADAR_QEMU_ARM} -L /usr/${RADAR_CROSS_TRIPLET})
+  set(CMAKE_CROSSCOMPILING_EMULATOR ${RADAR_QEMU_ARM})
 endif()
 
 # The Debian package's architecture (cmake/RadarPackaging.cmake).

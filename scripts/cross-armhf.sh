@@ -91,7 +91,7 @@ if [ "$measure" = 1 ]; then
   # x86, ARM, x86, ARM: drifts of a busy machine touch both alike; each figure the best of two.
   for round in 1 2; do
     "$x86" --benchmark_filter="$filter" --benchmark_format=json > "$build/measure-x86-$round.json"
-    qemu-arm -L /usr/arm-linux-gnueabihf "$build/bin/radar-bench" --benchmark_filter="$filter" \
+    qemu-arm "$build/bin/radar-bench" --benchmark_filter="$filter" \
       --benchmark_format=json > "$build/measure-armhf-$round.json"
   done
   python3 - "$build" <<'PY'
@@ -114,11 +114,12 @@ PY
 fi
 
 if [ "$runTests" = 1 ]; then
-  # binfmt_misc is often missing in containers: run each suite through qemu-arm explicitly.
+  # binfmt_misc is often missing in containers: run each suite through qemu-arm explicitly (no
+  # -L: the multiarch libc6:armhf; the cross toolchain's copy crashes threaded programs).
   status=0
   for s in "${suites[@]}"; do
     start=$(date +%s)
-    if qemu-arm -L /usr/arm-linux-gnueabihf "$build/tests/$s" --gtest_brief=1 > "$build/$s.qemu.log" 2>&1; then
+    if qemu-arm "$build/tests/$s" --gtest_brief=1 > "$build/$s.qemu.log" 2>&1; then
       result=passed
     else
       result=FAILED
