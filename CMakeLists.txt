@@ -72,3 +72,5 @@ endforeach()
 # Debian packages (scripts/package.sh).
 add_subdirectory(packaging)
 include(cmake/RadarPackaging.cmake)
+# The Python examples for lab users, each run by the tests against a real server.
+add_subdirectory(examples)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the workbench needs, only those that are missing (clang and
 # its runtime only build the protocol fuzzer that the tests run; help2man makes the man pages,
-# desktop-file-utils and appstream check the desktop files: packaging/).
+# desktop-file-utils and appstream check the desktop files: packaging/; the Python packages
+# run examples/python/).
 # Idempotent: a second run installs nothing. Needs root or sudo when something is missing.
 set -euo pipefail
 
@@ -13,6 +14,7 @@ packages=(
   clang libclang-rt-14-dev
   locales
   help2man desktop-file-utils appstream
+  python3-pyvisa-py python3-numpy python3-matplotlib python3-h5py
 )
 
 missing=()
