@@ -15,6 +15,7 @@ add_library(radar_core STATIC
   scpitoken.cpp
   sharpening.cpp
   signalchain.cpp
+  spectrumpipeline.cpp
   subbinrefiner.cpp
   trianglepairing.cpp
   validation.cpp

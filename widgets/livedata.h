@@ -33,7 +33,7 @@ public:
     // details) apply to the workbench's own processing: they override the frames'
     // configuration here. nullopt = use the frames' configuration as it is.
     struct LocalProcessing {
-        RampProcessing ramps = RampProcessing::WholeCapture;
+        RampProcessing ramps = RampProcessing::PerRamp; // core's default
         CfarKind cfarKind = CfarKind::CellAveraging;
         int guardCells = 2;
         int trainingCells = 8;

@@ -1,45 +1,24 @@
 #include "csvexporter.h"
 
-#include "configjson.h"
-#include "ifprocessor.h"
-#include "validation.h"
-
-#include <nlohmann/json.hpp>
+#include "spectrumpipeline.h"
 
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <memory>
 
 namespace radar::exporting {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ConfigProcessing {
-    std::unique_ptr<IfProcessor> processor;
-    double binM = 0;
-    int bins = 0;
-};
-
-bool loadConfigs(const recording::RecordingReader &reader, std::map<std::uint32_t, ConfigProcessing> &out,
-                 std::string &error)
+bool loadConfigs(const recording::RecordingReader &reader, SpectrumPipeline &out, std::string &error)
 {
     for (const auto &c : reader.configs()) {
-        RadarConfig config;
-        const auto errors = fromJsonText(c.json, RadarConfig{}, config, "configuration " + std::to_string(c.configId));
-        if (!errors.empty()) {
-            error = "config_id " + std::to_string(c.configId) + " in the recording is not a valid configuration: " +
-                    joinMessages(errors);
+        if (!out.addConfigJson(c.configId, c.json, error)) {
+            error = "the recording's " + error;
             return false;
         }
-        ConfigProcessing p;
-        p.processor = std::make_unique<IfProcessor>(config);
-        p.binM = p.processor->derived().binM;
-        p.bins = p.processor->derived().binCount;
-        out[c.configId] = std::move(p);
     }
     return true;
 }
@@ -69,19 +48,19 @@ void appendFloat(std::string &line, float v)
 bool CsvExporter::run(recording::RecordingReader &reader, const std::string &outPath, std::string &error)
 {
     m_frames = 0;
-    std::map<std::uint32_t, ConfigProcessing> configs;
+    SpectrumPipeline pipeline; // the frame's own configuration: window, padding and ramps as recorded
     std::vector<recording::RecordingReader::Shape> shapes;
-    if (!loadConfigs(reader, configs, error) || !reader.shapes(shapes, error))
+    if (!loadConfigs(reader, pipeline, error) || !reader.shapes(shapes, error))
         return false;
     std::size_t columns = 0;
     for (const auto &shape : shapes) {
         for (std::uint32_t id : shape.configIds) {
-            const auto it = configs.find(id);
-            if (it == configs.end()) {
+            const DerivedParams *derived = pipeline.derived(id);
+            if (!derived) {
                 error = "the recording has frames of config_id " + std::to_string(id) + " but no such configuration";
                 return false;
             }
-            columns = std::max<std::size_t>(columns, shape.kind == FrameKind::If ? static_cast<std::size_t>(it->second.bins)
+            columns = std::max<std::size_t>(columns, shape.kind == FrameKind::If ? static_cast<std::size_t>(derived->binCount)
                                                                                  : shape.count);
         }
     }
@@ -97,14 +76,19 @@ bool CsvExporter::run(recording::RecordingReader &reader, const std::string &out
     out << line << '\n';
     recording::FrameCursor cursor = reader.cursor();
     Frame f;
+    SpectrumPipeline::Result profile;
     while (out && cursor.next(f, error)) {
-        ConfigProcessing &p = configs.at(f.configId);
-        const std::vector<float> &db = f.kind == FrameKind::If ? p.processor->process(f.ifCodes).db : f.spectrumDb;
+        if (!pipeline.process(f, profile)) { // the shapes named every config_id; a damaged file may not
+            error = "frame " + std::to_string(f.seq) + " names config_id " + std::to_string(f.configId) +
+                    ", which the recording does not hold";
+            break;
+        }
+        const std::vector<float> &db = *profile.db;
         line = std::to_string(f.seq) + ',' + std::to_string(f.tNs) + (f.kind == FrameKind::If ? ",IF," : ",SPECTRUM,") +
                std::to_string(f.configId);
         for (float v : {f.pose.x, f.pose.y, f.pose.z, f.pose.headingDeg, f.sweeperDeg, f.panDeg, f.tiltDeg})
             appendFloat(line, v);
-        appendNumber(line, p.binM);
+        appendNumber(line, profile.binM);
         for (float v : db)
             appendFloat(line, v);
         line.append(columns - std::min(columns, db.size()), ',');
