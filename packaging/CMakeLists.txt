@@ -16,6 +16,8 @@ set(RADAR_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/radar-workbench)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/scenes/ DESTINATION ${RADAR_DATA_DIR}/scenes
   COMPONENT tools FILES_MATCHING PATTERN "*.json")
+# GPL-3.0-or-later (QCustomPlot, which the workbench links, is GPL-3); Debian wants it as "copyright".
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${RADAR_DOC_DIR} RENAME copyright COMPONENT tools)
 
 if(TARGET radar-workbench)
   install(FILES ${PROJECT_SOURCE_DIR}/docs/user-guide.md ${PROJECT_SOURCE_DIR}/docs/cli.md

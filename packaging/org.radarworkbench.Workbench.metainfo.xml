@@ -3,6 +3,7 @@
 <component type="desktop-application">
   <id>org.radarworkbench.Workbench</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>GPL-3.0-or-later</project_license>
   <name>Radar Workbench</name>
   <name xml:lang="cs">Radarové pracoviště</name>
   <summary>Tune, characterize and map with an FMCW radar</summary>
