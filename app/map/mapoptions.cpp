@@ -26,7 +26,8 @@ std::string mapUsage()
            "  --scene SCENE.json   simulate the scene's trajectory at the module's frame rate and map it\n"
            "  --out PREFIX         output file prefix\n"
            "  --resolution M       cell size in metres (default 0.05)\n"
-           "  --algorithm NAME     radar (default: normals, confidence limiting, range weighting)\n"
+           "  --algorithm NAME     focused (default: each echo placed at the bearing the views agree on),\n"
+           "                       radar (the thesis' normals, confidence limiting, range weighting)\n"
            "                       or logodds (plain Bayes filter baseline)\n"
            "  --params FILE.json   mapping parameters (docs/mapping.md); --resolution overrides\n"
 "  --radar-config FILE.json  radar configuration (CONFigure:ALL? keys) of the simulated drive\n"
@@ -82,7 +83,7 @@ std::optional<MapOptions> parseMapOptions(const std::vector<std::string> &args, 
             if (!value(i, v)) return std::nullopt;
             const auto alg = mapping::parseAlgorithm(v);
             if (!alg) {
-                error = "--algorithm " + v + " is unknown; allowed: radar, logodds";
+                error = "--algorithm " + v + " is unknown; allowed: focused, radar, logodds";
                 return std::nullopt;
             }
             o.algorithm = *alg;

@@ -14,7 +14,7 @@ struct MapOptions {
     std::string recording;      // --recording FILE
     std::string scene;          // --scene SCENE.json
     std::string out;            // --out PREFIX
-    mapping::Algorithm algorithm = mapping::Algorithm::Radar;
+    mapping::Algorithm algorithm = mapping::Algorithm::Focused; // beats radar on every shipped scene (docs/mapping.md)
     mapping::MappingParams params; // --resolution and --params FILE
     std::string radarConfig;    // --radar-config: CONFigure:ALL? JSON for the simulated radar
     // --ramps: how IF frames are processed. Per ramp (default) gives the smooth range profile

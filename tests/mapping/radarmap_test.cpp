@@ -112,6 +112,45 @@ TEST(RadarMap, SimulatedHallDriveThesisAlgorithmRecallsMoreWithoutWorsePrecision
     EXPECT_GT(thesis.precision, 0.35);
 }
 
+namespace {
+
+struct Scores {
+    double precision = -1, recall = -1;
+    double f1() const { return precision + recall > 0 ? 2 * precision * recall / (precision + recall) : 0; }
+};
+
+Scores evaluateDrive(const std::string &scene, const std::string &algorithm)
+{
+    // 50 frames/s instead of the module's 250 keeps the suite short; docs/mapping.md has both.
+    const std::string prefix = std::string(RADAR_BINARY_DIR) + "/radar-map-e2e-" + scene + "-" + algorithm;
+    const Result r = run("--scene " + std::string(RADAR_SOURCE_DIR) + "/resources/scenes/" + scene + ".json --out " + prefix
+                         + " --algorithm " + algorithm + " --rate 50 --evaluate");
+    Scores q;
+    std::smatch m;
+    const std::regex line(R"(precision=([0-9.]+) recall=([0-9.]+))");
+    if (r.status == 0 && std::regex_search(r.out, m, line))
+        q = {std::stod(m[1]), std::stod(m[2])};
+    return q;
+}
+
+} // namespace
+
+TEST(RadarMap, FocusedBeatsTheThesisOnEveryShippedDrive)
+{
+    // Simulator, processing and mapping end to end: on every shipped drive the focused
+    // algorithm (the default) keeps most of the walls and draws far fewer false cells than
+    // the thesis', so its F1 is above the thesis' (measured at 50 frames/s: 0.07 above in
+    // pillar-room, 0.18 to 0.36 above elsewhere; docs/mapping.md).
+    for (const char *scene : {"entrance-hall", "corridor-drive", "pillar-room", "l-hall"}) {
+        const Scores focused = evaluateDrive(scene, "focused"), thesis = evaluateDrive(scene, "radar");
+        ASSERT_GE(focused.precision, 0.0) << scene;
+        ASSERT_GE(thesis.precision, 0.0) << scene;
+        EXPECT_GT(focused.f1(), thesis.f1() + 0.04) << scene;
+        EXPECT_GT(focused.precision, thesis.precision + 0.08) << scene;
+        EXPECT_GT(focused.recall, 0.8) << scene;
+    }
+}
+
 TEST(RadarMap, ExitCodes)
 {
     EXPECT_EQ(run("--help").status, 0);
