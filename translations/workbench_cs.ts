@@ -1481,6 +1481,123 @@
         <source>The language changes when the workbench starts. Restart it now?</source>
         <translation>Jazyk se změní při spuštění workbenche. Restartovat ho nyní?</translation>
     </message>
+    <message>
+        <source>Map</source>
+        <translation>Mapa</translation>
+    </message>
+</context>
+<context>
+    <name>radar::workbench::MapDock</name>
+    <message>
+        <source>radar (thesis)</source>
+        <translation>radar (diplomová práce)</translation>
+    </message>
+    <message>
+        <source>log-odds (baseline)</source>
+        <translation>log-odds (srovnávací)</translation>
+    </message>
+    <message>
+        <source>focused</source>
+        <translation>zaostřený</translation>
+    </message>
+    <message>
+        <source>Start drive</source>
+        <translation>Spustit jízdu</translation>
+    </message>
+    <message>
+        <source>Drive the simulated scene's trajectory (SIMulation:DRIVe ON)</source>
+        <translation>Projet trajektorii simulované scény (SIMulation:DRIVe ON)</translation>
+    </message>
+    <message>
+        <source>Stop drive</source>
+        <translation>Zastavit jízdu</translation>
+    </message>
+    <message>
+        <source>Pause mapping</source>
+        <translation>Pozastavit mapování</translation>
+    </message>
+    <message>
+        <source>Frames that arrive while paused are not mapped</source>
+        <translation>Snímky, které přijdou během pozastavení, se nemapují</translation>
+    </message>
+    <message>
+        <source>Reset map</source>
+        <translation>Vymazat mapu</translation>
+    </message>
+    <message>
+        <source>Mapping algorithm; changing it re-maps the frames so far</source>
+        <translation>Algoritmus mapování; jeho změna znovu zmapuje dosavadní snímky</translation>
+    </message>
+    <message>
+        <source>Parameters…</source>
+        <translation>Parametry…</translation>
+    </message>
+    <message>
+        <source>Re-map</source>
+        <translation>Přemapovat</translation>
+    </message>
+    <message>
+        <source>Map the frames so far again with the current algorithm and parameters</source>
+        <translation>Znovu zmapovat dosavadní snímky s aktuálním algoritmem a parametry</translation>
+    </message>
+    <message>
+        <source>Pose: fresh</source>
+        <translation>Poloha: čerstvá</translation>
+    </message>
+    <message>
+        <source>Pose: stale (no new pose for %1 s)</source>
+        <translation>Poloha: zastaralá (žádná nová poloha %1 s)</translation>
+    </message>
+    <message>
+        <source>Pose: unknown (the frames carry no usable pose)</source>
+        <translation>Poloha: neznámá (snímky nenesou použitelnou polohu)</translation>
+    </message>
+    <message>
+        <source>%1 frames mapped, %2 without a usable pose (not mapped)</source>
+        <translation>zmapováno snímků: %1, bez použitelné polohy (nemapováno): %2</translation>
+    </message>
+    <message>
+        <source>, %1 refused</source>
+        <translation>, odmítnuto: %1</translation>
+    </message>
+    <message>
+        <source>, %1 while paused</source>
+        <translation>, během pozastavení: %1</translation>
+    </message>
+    <message>
+        <source>, %1 waiting</source>
+        <translation>, čeká: %1</translation>
+    </message>
+    <message>
+        <source>x %1 m, y %2 m, heading %3°, sweeper %4°, pan %5°</source>
+        <translation>x %1 m, y %2 m, azimut %3°, rozmítač %4°, otočení %5°</translation>
+    </message>
+    <message>
+        <source>Re-mapping %1 of %2 frames</source>
+        <translation>Přemapováno %1 z %2 snímků</translation>
+    </message>
+</context>
+<context>
+    <name>radar::workbench::MapFeeder</name>
+    <message>
+        <source>no map to export: no frame with a usable pose was mapped</source>
+        <translation>není co exportovat: nebyl zmapován žádný snímek s použitelnou polohou</translation>
+    </message>
+</context>
+<context>
+    <name>radar::workbench::MapParamsDialog</name>
+    <message>
+        <source>Mapping parameters</source>
+        <translation>Parametry mapování</translation>
+    </message>
+    <message>
+        <source>The mapping engine's parameters (docs/mapping.md). Defaults are the thesis' values; the range limits follow the radar's configuration unless given here.</source>
+        <translation>Parametry mapovacího jádra (docs/mapping.md). Výchozí jsou hodnoty z diplomové práce; meze vzdálenosti se řídí konfigurací radaru, pokud je zde nezadáte.</translation>
+    </message>
+    <message>
+        <source>Not accepted: %1</source>
+        <translation>Nepřijato: %1</translation>
+    </message>
 </context>
 <context>
     <name>radar::workbench::Recording</name>
@@ -1529,6 +1646,37 @@
     </message>
 </context>
 <context>
+    <name>radar::workbench::ReplayPanel</name>
+    <message>
+        <source>&lt;b&gt;Replaying a recording&lt;/b&gt; (no radar connected)</source>
+        <translation>&lt;b&gt;Přehrává se záznam&lt;/b&gt; (žádný radar není připojen)</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Soubor</translation>
+    </message>
+    <message>
+        <source>Recorded from</source>
+        <translation>Zaznamenáno z</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Zdroj</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Pozice</translation>
+    </message>
+    <message>
+        <source>(the recording does not say)</source>
+        <translation>(záznam to neuvádí)</translation>
+    </message>
+    <message>
+        <source>(not recorded)</source>
+        <translation>(nezaznamenáno)</translation>
+    </message>
+</context>
+<context>
     <name>radar::workbench::Session</name>
     <message>
         <source>replay of %1</source>
@@ -1573,6 +1721,14 @@
     <message>
         <source>the radar runs it as config_id %1; %2 apply to the workbench&apos;s own processing only (the server has no command for them)</source>
         <translation>radar s ní běží jako config_id %1; %2 platí jen pro vlastní zpracování ve workbenchi (server pro ně nemá příkaz)</translation>
+    </message>
+    <message>
+        <source>Simulated drive started</source>
+        <translation>Simulovaná jízda spuštěna</translation>
+    </message>
+    <message>
+        <source>Simulated drive stopped</source>
+        <translation>Simulovaná jízda zastavena</translation>
     </message>
 </context>
 <context>

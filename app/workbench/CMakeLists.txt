@@ -10,16 +10,22 @@ add_library(radar_workbench_lib STATIC
   benchmark.cpp
   mainwindow.cpp
   mainwindowmenus.cpp
+  mainwindowviews.cpp
+  mapdock.cpp
+  mapfeeder.cpp
+  mapparamsdialog.cpp
   options.cpp
+  posehealth.cpp
   recording.cpp
   replaycontroller.cpp
+  replaypanel.cpp
   session.cpp
   statusindicators.cpp
   tokenprompt.cpp
 )
 target_include_directories(radar_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radar_workbench_lib
-  PUBLIC radar_widgets radar_client radar_driver radar_recording Qt6::Widgets
+  PUBLIC radar_widgets radar_client radar_driver radar_recording radar_mapinputs radar_mapping Qt6::Widgets
   PRIVATE PkgConfig::FFTW3F nlohmann_json::nlohmann_json)
 target_compile_definitions(radar_workbench_lib PRIVATE RADAR_WORKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 radar_set_warnings(radar_workbench_lib)

@@ -1,6 +1,7 @@
 // radar-workbench: the Qt GUI for live lab tuning (docs/cli.md).
 #include "benchmark.h"
 #include "mainwindow.h"
+#include "mapfeeder.h"
 #include "options.h"
 #include "session.h"
 
@@ -99,12 +100,16 @@ int main(int argc, char **argv)
     installTranslators(app, options.language);
 
     Session session;
+    if (options.map)
+        session.enableMap(); // a sink before the first frame: the map misses none
     QString error;
     if (!session.start(options, error)) {
         std::fprintf(stderr, "radar-workbench: %s\n", qPrintable(error));
         return 1;
     }
     MainWindow window(&session);
+    if (session.map())
+        window.showMap(session.map());
     // Screenshots and measurements use the default layout, not the user's saved one.
     if (options.screenshotPath.isEmpty() && options.benchmarkS < 0)
         window.restoreLayout();
@@ -127,5 +132,16 @@ int main(int argc, char **argv)
     }
     const int rc = QApplication::exec();
     session.stop();
+    if (!options.exportMapPrefix.isEmpty() && session.map()) {
+        QString why;
+        if (!session.map()->waitIdle(120000))
+            why = QStringLiteral("the map was still being built after 120 s");
+        else if (session.map()->exportMap(options.exportMapPrefix, why))
+            std::fprintf(stderr, "radar-workbench: map written to %s.yaml, .pgm and .png\n", qPrintable(options.exportMapPrefix));
+        if (!why.isEmpty()) {
+            std::fprintf(stderr, "radar-workbench: --export-map %s: %s\n", qPrintable(options.exportMapPrefix), qPrintable(why));
+            exitCode = 1;
+        }
+    }
     return exitCode != 0 ? exitCode : rc;
 }

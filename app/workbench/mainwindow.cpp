@@ -2,6 +2,7 @@
 
 #include "recording.h"
 #include "replaycontroller.h"
+#include "replaypanel.h"
 #include "session.h"
 #include "statusindicators.h"
 #include "tokenprompt.h"
@@ -19,9 +20,11 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QVBoxLayout>
 
@@ -41,6 +44,7 @@ MainWindow::MainWindow(Session *session, QWidget *parent)
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
     buildCentral();
     buildDocks();
+    registerPlotViews();
     buildMenus();
     m_status = new StatusIndicators(statusBar());
     m_status->setSource(session->sourceDescription());
@@ -52,7 +56,7 @@ MainWindow::MainWindow(Session *session, QWidget *parent)
     connect(&m_statusTimer, &QTimer::timeout, this, &MainWindow::statusTick);
     m_display.start(kDisplayIntervalMs);
     m_statusTimer.start(kStatusIntervalMs);
-    resize(1400, 900);
+    fitToScreen();
 }
 
 MainWindow::~MainWindow() = default;
@@ -115,7 +119,12 @@ void MainWindow::buildDocks()
     recordingScroll->setMinimumWidth(rightWidth);
     m_ifPlot->setMinimumWidth(rightWidth);
 
-    QDockWidget *connection = addDock(tr("Connection"), QStringLiteral("connectionDock"), m_connectionPanel, Qt::LeftDockWidgetArea);
+    // During a replay the dock says what is playing instead of offering a connection.
+    m_connectionStack = new QStackedWidget(this);
+    m_connectionStack->addWidget(m_connectionPanel);
+    m_replayPanel = new ReplayPanel(m_session->replay(), this);
+    m_connectionStack->addWidget(m_replayPanel);
+    QDockWidget *connection = addDock(tr("Connection"), QStringLiteral("connectionDock"), m_connectionStack, Qt::LeftDockWidgetArea);
     QDockWidget *params = addDock(tr("Parameters"), QStringLiteral("parametersDock"), scroll, Qt::LeftDockWidgetArea);
     addDock(tr("IF signal"), QStringLiteral("ifDock"), m_ifPlot, Qt::RightDockWidgetArea);
     QDockWidget *devices = addDock(tr("Devices"), QStringLiteral("devicesDock"), devicesScroll, Qt::RightDockWidgetArea);
@@ -176,6 +185,7 @@ void MainWindow::wireRecording()
             return;
         }
         m_status->setSource(m_session->sourceDescription());
+        showReplaySource();
         m_recordingPanel->setReplayAvailable(true, replay->positionText());
         m_recordingPanel->setPlaying(true);
     });
@@ -188,6 +198,8 @@ void MainWindow::wireRecording()
     m_recordingPanel->setReplayAvailable(replay->isOpen(), replay->isOpen() ? replay->positionText()
                                                                             : tr("Open a recording to replay it here."));
     m_recordingPanel->setPlaying(replay->isOpen());
+    if (replay->isOpen())
+        showReplaySource();
 }
 
 void MainWindow::connectionChanged()
@@ -205,9 +217,9 @@ QString MainWindow::bannerText() const { return m_banner->isHidden() ? QString()
 
 void MainWindow::displayTick()
 {
-    m_ifPlot->refresh();
-    m_profile->plot()->refresh();
-    m_waterfall->waterfall()->refresh();
+    for (const RegisteredView &v : m_views)
+        if (v.refresh)
+            v.refresh();
     const widgets::LiveData *d = m_session->data();
     if (d->revision() != m_paintedRevision) {
         m_paintedRevision = d->revision();

@@ -3,11 +3,16 @@
 // connection, parameters, IF signal, devices and recording, a status bar, and a display timer
 // that repaints the plots at up to ~60 fps from the newest data.
 
+#include "registeredview.h"
+
 #include <QMainWindow>
 #include <QTimer>
 
+#include <vector>
+
 class QLabel;
 class QMenu;
+class QStackedWidget;
 
 namespace radar::widgets {
 class ConnectionPanel;
@@ -21,6 +26,9 @@ class WaterfallView;
 
 namespace radar::workbench {
 
+class MapDock;
+class MapFeeder;
+class ReplayPanel;
 class Session;
 class StatusIndicators;
 class TokenPrompt;
@@ -47,6 +55,15 @@ public:
 
     void restoreLayout();
 
+    // Views the window refreshes, resets and keeps the settings of, in registration order.
+    void registerView(RegisteredView view);
+    const std::vector<RegisteredView> &views() const { return m_views; }
+    // The Map dock for the live map fed by `feeder` (--map, --drive).
+    void showMap(MapFeeder *feeder);
+    MapDock *mapDock() const { return m_mapDock; }
+    ReplayPanel *replayPanel() const { return m_replayPanel; }
+    bool showsReplay() const;
+
 protected:
     void closeEvent(QCloseEvent *event) override;
 
@@ -55,6 +72,9 @@ private:
     void buildDocks();
     void buildMenus();
     void buildLanguageMenu(QMenu *menu);
+    void registerPlotViews();
+    void fitToScreen();
+    void showReplaySource();
     void wireSession();
     void wireRecording();
     void displayTick();
@@ -75,6 +95,10 @@ private:
     widgets::ConnectionPanel *m_connectionPanel = nullptr;
     widgets::DevicesPanel *m_devices = nullptr;
     widgets::RecordingPanel *m_recordingPanel = nullptr;
+    QStackedWidget *m_connectionStack = nullptr;
+    ReplayPanel *m_replayPanel = nullptr;
+    MapDock *m_mapDock = nullptr;
+    std::vector<RegisteredView> m_views;
     StatusIndicators *m_status = nullptr;
     TokenPrompt *m_tokenPrompt = nullptr;
     QMenu *m_viewMenu = nullptr;

@@ -51,11 +51,9 @@ void MainWindow::buildMenus()
     connect(pause, &QAction::toggled, m_waterfall, &widgets::WaterfallView::setPaused);
     m_viewMenu->addAction(tr("Reset &holds"), QKeySequence(Qt::Key_H), this, [this] { m_session->data()->traces().resetHolds(); });
     m_viewMenu->addAction(tr("Reset plot &views"), QKeySequence(Qt::CTRL | Qt::Key_0), this, [this] {
-        m_profile->plot()->resetView();
-        m_profile->plot()->replot();
-        m_ifPlot->resetView();
-        m_ifPlot->replot();
-        m_waterfall->waterfall()->resetView();
+        for (const RegisteredView &v : m_views)
+            if (v.reset)
+                v.reset();
     });
     m_viewMenu->addSeparator();
     for (QDockWidget *dock : findChildren<QDockWidget *>())
@@ -107,30 +105,25 @@ void MainWindow::saveSettings()
     s.setValue(QStringLiteral("window/state"), saveState());
     if (auto *splitter = findChild<QSplitter *>(QStringLiteral("plotSplitter")))
         s.setValue(QStringLiteral("window/splitter"), splitter->saveState());
-    const widgets::ProfileDisplay d = m_profile->display();
-    s.setValue(QStringLiteral("profile/linear"), d.scale == widgets::LevelScale::Linear);
-    s.setValue(QStringLiteral("profile/average"), d.average);
-    s.setValue(QStringLiteral("profile/peak"), d.peakHold);
-    s.setValue(QStringLiteral("profile/min"), d.minHold);
-    s.setValue(QStringLiteral("profile/reference"), d.referenceDb);
-    s.setValue(QStringLiteral("profile/range"), d.dynamicRangeDb);
-    s.setValue(QStringLiteral("waterfall/history"), m_waterfall->history());
-    s.setValue(QStringLiteral("waterfall/colormap"), m_waterfall->colorMapIndex());
+    for (const RegisteredView &v : m_views) {
+        if (!v.save)
+            continue;
+        s.beginGroup(v.name);
+        v.save(s);
+        s.endGroup();
+    }
 }
 
 void MainWindow::loadViewSettings()
 {
     QSettings s;
-    widgets::ProfileDisplay d;
-    d.scale = s.value(QStringLiteral("profile/linear"), false).toBool() ? widgets::LevelScale::Linear : widgets::LevelScale::Db;
-    d.average = s.value(QStringLiteral("profile/average"), true).toBool();
-    d.peakHold = s.value(QStringLiteral("profile/peak"), false).toBool();
-    d.minHold = s.value(QStringLiteral("profile/min"), false).toBool();
-    d.referenceDb = s.value(QStringLiteral("profile/reference"), 0.0).toDouble();
-    d.dynamicRangeDb = s.value(QStringLiteral("profile/range"), 100.0).toDouble();
-    m_profile->setDisplay(d);
-    m_waterfall->setHistory(s.value(QStringLiteral("waterfall/history"), 2000).toInt());
-    m_waterfall->setColorMap(s.value(QStringLiteral("waterfall/colormap"), 0).toInt());
+    for (const RegisteredView &v : m_views) {
+        if (!v.load)
+            continue;
+        s.beginGroup(v.name);
+        v.load(s);
+        s.endGroup();
+    }
 }
 
 void MainWindow::restoreLayout()

@@ -5,6 +5,7 @@
 #include "radar/version.h"
 
 #include <QCommandLineParser>
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 
@@ -68,8 +69,11 @@ ParseResult parseOptions(const QStringList &args, Options &out, QString &message
     const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Save a screenshot of the main window (with --quit-after)."), QStringLiteral("FILE.png"));
     const QCommandLineOption quit(QStringLiteral("quit-after"), QStringLiteral("Quit after this many seconds."), QStringLiteral("SECONDS"));
     const QCommandLineOption bench(QStringLiteral("benchmark"), QStringLiteral("Measure paint rate, ingest rate and CPU use with the simulator as fast as it can for this many seconds, print them and quit."), QStringLiteral("SECONDS"));
-    const QCommandLineOption fast(QStringLiteral("fast"), QStringLiteral("Run the built-in simulator as fast as it can instead of the module's pace."));
-    for (const auto &o : {help, version, connect, sim, replay, tokenFile, lang, shot, quit, bench, fast})
+    const QCommandLineOption fast(QStringLiteral("fast"), QStringLiteral("Run the built-in simulator as fast as it can instead of the module's pace, in simulated time (a drive's trajectory advances with the frames, not with the wall clock)."));
+    const QCommandLineOption map(QStringLiteral("map"), QStringLiteral("Show the live map, fed by the core mapping engine from the frames' poses."));
+    const QCommandLineOption drive(QStringLiteral("drive"), QStringLiteral("Start the simulated scene's trajectory at once (SIMulation:DRIVe ON); implies --map."));
+    const QCommandLineOption exportMap(QStringLiteral("export-map"), QStringLiteral("When the program quits, write the live map as radar-map does: PREFIX.yaml, PREFIX.pgm and PREFIX.png."), QStringLiteral("PREFIX"));
+    for (const auto &o : {help, version, connect, sim, replay, tokenFile, lang, shot, quit, bench, fast, map, drive, exportMap})
         p.addOption(o);
     if (hasTokenArgument(args)) {
         message = QStringLiteral("--token is not accepted: a token on the command line is visible to every user (ps); "
@@ -152,6 +156,25 @@ ParseResult parseOptions(const QStringList &args, Options &out, QString &message
         }
     }
     out.fast = p.isSet(fast) || out.benchmarkS > 0;
+    out.drive = p.isSet(drive);
+    if (out.drive && out.source == Options::Source::Replay) {
+        message = QStringLiteral("--drive starts a simulated drive; a --replay plays its recorded poses instead, use --map with it");
+        return ParseResult::Error;
+    }
+    if (p.isSet(exportMap)) {
+        out.exportMapPrefix = p.value(exportMap);
+        const QFileInfo prefix(out.exportMapPrefix);
+        if (out.exportMapPrefix.isEmpty() || prefix.fileName().isEmpty()) {
+            message = QStringLiteral("--export-map \"%1\" needs a file prefix such as maps/hall (PREFIX.yaml, .pgm and .png are written)")
+                          .arg(out.exportMapPrefix);
+            return ParseResult::Error;
+        }
+        if (!prefix.absoluteDir().exists()) {
+            message = QStringLiteral("--export-map: the folder %1 does not exist").arg(prefix.absolutePath());
+            return ParseResult::Error;
+        }
+    }
+    out.map = p.isSet(map) || out.drive || !out.exportMapPrefix.isEmpty();
     return ParseResult::Run;
 }
 

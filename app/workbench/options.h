@@ -20,7 +20,10 @@ struct Options {
     QString screenshotPath;   // --screenshot
     double quitAfterS = -1;   // --quit-after
     double benchmarkS = -1;   // --benchmark
-    bool fast = false;        // --fast: the simulator as fast as it can
+    bool fast = false;        // --fast: the simulator as fast as it can, in simulated time
+    bool map = false;         // --map (also --drive and --export-map): the live map view
+    bool drive = false;       // --drive: SIMulation:DRIVe ON at once
+    QString exportMapPrefix;  // --export-map: PREFIX.yaml, .pgm and .png when the program quits
 };
 
 enum class ParseResult { Run, Help, Version, Error };

@@ -2,9 +2,7 @@
 // The record button's backend: frames as they arrive, with their configurations, into a
 // recording file through the core's Recorder; notes become annotations.
 
-#include "derivedparams.h"
-#include "frame.h"
-#include "radarconfig.h"
+#include "framesink.h"
 
 #include <QElapsedTimer>
 #include <QString>
@@ -19,10 +17,10 @@ class Recorder;
 
 namespace radar::workbench {
 
-class Recording {
+class Recording : public widgets::FrameSink {
 public:
     Recording();
-    ~Recording();
+    ~Recording() override;
 
     bool start(const QString &path, const QString &identity, const QString &source, QString &error);
     void stop();
@@ -36,6 +34,13 @@ public:
     void addConfig(const RadarConfig &config, quint32 configId, const DerivedParams &derived);
     void write(const std::vector<Frame> &frames);
     bool addNote(const QString &text, QString &error);
+
+    // As one of the session's sinks: configurations and frames as they arrive.
+    void setConfiguration(const RadarConfig &config, std::uint32_t configId, const DerivedParams &derived) override
+    {
+        addConfig(config, configId, derived);
+    }
+    void pushFrames(const std::vector<Frame> &frames) override { write(frames); }
 
 private:
     struct Config {

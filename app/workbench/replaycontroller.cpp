@@ -99,7 +99,11 @@ void ReplayController::setPlaying(bool play)
 
 void ReplayController::setSpeed(double factor)
 {
-    if (m_source && !m_source->setSpeed(factor))
+    if (!m_source)
+        return;
+    // 0: as fast as the sinks take the frames (a whole recording mapped in seconds).
+    m_source->setAsFastAsPossible(factor == 0);
+    if (factor != 0 && !m_source->setSpeed(factor))
         emit failed(QString::fromStdString(m_source->lastError()));
 }
 
@@ -123,6 +127,16 @@ double ReplayController::position() const
     if (!m_source || m_source->frameCount() < 2)
         return 0;
     return static_cast<double>(m_source->position()) / static_cast<double>(m_source->frameCount() - 1);
+}
+
+QString ReplayController::serverIdentity() const
+{
+    return m_source ? QString::fromStdString(m_source->session().idn) : QString();
+}
+
+QString ReplayController::recordedSource() const
+{
+    return m_source ? QString::fromStdString(m_source->session().source) : QString();
 }
 
 quint64 ReplayController::frameCount() const { return m_source ? m_source->frameCount() : 0; }

@@ -27,9 +27,11 @@ public:
     bool open(const QString &path, QString &error);
     bool isOpen() const { return static_cast<bool>(m_source); }
     QString path() const { return m_path; }
+    QString serverIdentity() const; // the recording server's *IDN? answer, as recorded
+    QString recordedSource() const; // where its frames came from, as recorded
 
     void setPlaying(bool play);
-    void setSpeed(double factor);
+    void setSpeed(double factor); // 0: as fast as possible
     void setLoop(bool loop);
     void seek(double fraction); // 0 = first frame, 1 = last
     double position() const;    // fraction played

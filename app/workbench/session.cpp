@@ -1,5 +1,6 @@
 #include "session.h"
 
+#include "mapfeeder.h"
 #include "recording.h"
 #include "replaycontroller.h"
 
@@ -31,8 +32,10 @@ QString defaultScene()
 Session::Session(QObject *parent)
     : QObject(parent)
     , m_recording(std::make_unique<Recording>())
-    , m_replay(std::make_unique<ReplayController>(&m_data))
+    , m_replay(std::make_unique<ReplayController>(&m_sinks))
 {
+    m_sinks.add(&m_data);
+    m_sinks.add(m_recording.get());
     m_client.setReconnectDelaysMs(1000, 8000);
     m_connection.setRetryDelays(1000, 8000);
     connect(&m_client, &client::RadarClient::stateChanged, this, &Session::onState);
@@ -57,6 +60,17 @@ Session::Session(QObject *parent)
 Session::~Session()
 {
     stop();
+    if (m_map)
+        m_sinks.remove(m_map.get());
+}
+
+MapFeeder *Session::enableMap()
+{
+    if (!m_map) {
+        m_map = std::make_unique<MapFeeder>();
+        addSink(m_map.get());
+    }
+    return m_map.get();
 }
 
 bool Session::start(const Options &options, QString &error)
@@ -71,6 +85,7 @@ bool Session::start(const Options &options, QString &error)
         so.port = 0;
         so.quiet = true;
         so.fast = options.fast;
+        so.simulatedTime = options.fast; // cli.md: a fast drive follows its trajectory frame by frame
         so.backend = "sim";
         so.scenePath = (options.scenePath.isEmpty() ? defaultScene() : options.scenePath).toStdString();
         m_source = so.scenePath.empty() ? tr("built-in simulator")
@@ -87,6 +102,7 @@ bool Session::start(const Options &options, QString &error)
     } else {
         m_source = tr("radar server %1:%2").arg(host).arg(port);
     }
+    m_driveOnConnect = options.drive;
     // The client starts streaming (and asks for the configuration) as soon as it is connected.
     m_client.setStreaming(true);
     m_connection.connectTo(host, port, options.token);
@@ -134,6 +150,10 @@ widgets::LinkState Session::toLinkState(client::RadarClient::State state)
 void Session::onState(client::RadarClient::State state, const QString &reason)
 {
     m_connection.onLinkState(toLinkState(state), reason);
+    if (state == client::RadarClient::State::Connected && m_driveOnConnect) {
+        m_driveOnConnect = false; // --drive starts it once; the dock's buttons do the rest
+        setDrive(true);
+    }
     if (state != client::RadarClient::State::Connected && m_applyPending) {
         m_applyPending = false;
         emit applyFinished(false, tr("the connection ended before the radar answered"));
@@ -142,8 +162,7 @@ void Session::onState(client::RadarClient::State state, const QString &reason)
 
 void Session::onConfig(const RadarConfig &config, quint32 configId, const DerivedParams &derived)
 {
-    m_data.setConfiguration(config, configId, derived);
-    m_recording->addConfig(config, configId, derived);
+    m_sinks.setConfiguration(config, configId, derived);
     const bool changed = !m_serverConfig || *m_serverConfig != config || configId != m_serverConfigId;
     m_serverConfig = config;
     m_serverConfigId = configId;
@@ -195,8 +214,23 @@ void Session::onFailed(const QString &command, int code, const QString &text)
 
 void Session::onFrames(const std::vector<Frame> &frames)
 {
-    m_data.pushFrames(frames);
-    m_recording->write(frames);
+    m_sinks.pushFrames(frames);
+}
+
+void Session::setDrive(bool on)
+{
+    // Errors (no simulator, no trajectory) come back through commandFailed as a message.
+    m_client.sendCommand(on ? QStringLiteral("SIM:DRIV ON") : QStringLiteral("SIM:DRIV OFF"));
+    emit message(on ? tr("Simulated drive started") : tr("Simulated drive stopped"));
+}
+
+void Session::addSink(widgets::FrameSink *sink)
+{
+    if (!sink || m_sinks.contains(sink))
+        return;
+    m_sinks.add(sink);
+    if (m_serverConfig)
+        sink->setConfiguration(*m_serverConfig, m_serverConfigId, derive(*m_serverConfig));
 }
 
 void Session::apply(const RadarConfig &config)

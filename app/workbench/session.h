@@ -6,6 +6,7 @@
 #include "connectionmodel.h"
 #include "livedata.h"
 #include "options.h"
+#include "sinklist.h"
 
 #include "radarclient.h"
 
@@ -20,6 +21,7 @@ class RadarServer;
 
 namespace radar::workbench {
 
+class MapFeeder;
 class Recording;
 class ReplayController;
 
@@ -34,10 +36,21 @@ public:
     bool start(const Options &options, QString &error);
     void stop();
 
+    // Every frame and configuration, live or replayed, goes to each sink in the order added
+    // (the plots' data and the recorder are the first two). The sink must outlive the session
+    // or be removed first.
+    // A sink added while connected is told the current configuration at once.
+    void addSink(widgets::FrameSink *sink);
+    void removeSink(widgets::FrameSink *sink) { m_sinks.remove(sink); }
+    const SinkList &sinks() const { return m_sinks; }
+
     widgets::LiveData *data() { return &m_data; }
     widgets::ConnectionModel *connection() { return &m_connection; }
     client::RadarClient *client() { return &m_client; }
     Recording *recording() { return m_recording.get(); }
+    // The live map's feeder, made and added to the sinks on the first call (--map).
+    MapFeeder *enableMap();
+    MapFeeder *map() const { return m_map.get(); }
     ReplayController *replay() { return m_replay.get(); }
     // Leaves the live source and replays a recording instead.
     bool openReplay(const QString &path, QString &error);
@@ -46,6 +59,8 @@ public:
 
     void apply(const RadarConfig &config);
     void sendDeviceCommand(const QString &scpi);
+    // SIMulation:DRIVe ON/OFF on the connected (simulated) radar.
+    void setDrive(bool on);
     // Connects again to the same server with this token (after tokenRequested).
     void provideToken(const QString &token);
 
@@ -74,12 +89,15 @@ private:
     widgets::LiveData m_data;
     widgets::ConnectionModel m_connection;
     std::unique_ptr<Recording> m_recording;
+    SinkList m_sinks;
+    std::unique_ptr<MapFeeder> m_map;
     std::unique_ptr<ReplayController> m_replay;
     std::optional<RadarConfig> m_serverConfig;
     quint32 m_serverConfigId = 0;
     bool m_applyPending = false;
     RadarConfig m_applyRequested;
     bool m_deviceFailed = false;
+    bool m_driveOnConnect = false;
     QString m_source;
 };
 

@@ -9,7 +9,9 @@ if(TARGET radar_workbench_lib)
       recordreplay_test.cpp
       tokenprompt_test.cpp
       locale_test.cpp
-    LIBS radar_workbench_lib Qt6::Test)
+      mapfeeder_test.cpp
+      mapwindow_test.cpp
+    LIBS radar_workbench_lib radar_mapinputs radar_sim Qt6::Test)
   # The command-line tests run the program itself.
   add_dependencies(app_tests radar-workbench)
 endif()
