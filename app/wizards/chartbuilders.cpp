@@ -36,14 +36,22 @@ QChartView *polarCrossSection(const characterization::CrossSection &section, con
     auto *chart = new QPolarChart;
     chart->setTitle(title);
     chart->legend()->hide();
-    auto *series = new QLineSeries;
+    // The angular axis starts at the top: 0..360 clockwise. Negative angles go on a second
+    // series at +360 so that neither draws across the circle; the two meet at the top.
+    auto *left = new QLineSeries, *right = new QLineSeries;
     for (std::size_t i = 0; i < section.anglesDeg.size(); ++i) {
-        // The polar angle axis runs 0..360 clockwise from the top: negative angles wrap round.
-        const double a = std::fmod(section.anglesDeg[i] + 360.0, 360.0);
-        series->append(a, std::max(kFloorDb, section.levelsDb[i]));
+        const double a = section.anglesDeg[i], level = std::max(kFloorDb, section.levelsDb[i]);
+        if (a < 0)
+            left->append(a + 360.0, level);
+        else
+            right->append(a, level);
+        if (a >= 0 && right->count() == 1 && left->count() > 0)
+            left->append(360.0, level);
     }
-    series->setPen(QPen(QColor(31, 119, 180), 2));
-    chart->addSeries(series);
+    for (QLineSeries *series : {left, right}) {
+        series->setPen(QPen(QColor(31, 119, 180), 2));
+        chart->addSeries(series);
+    }
     auto *angle = new QValueAxis;
     angle->setRange(0, 360);
     angle->setTickCount(13);
@@ -54,8 +62,10 @@ QChartView *polarCrossSection(const characterization::CrossSection &section, con
     radius->setLabelFormat(QStringLiteral("%.0f dB"));
     chart->addAxis(angle, QPolarChart::PolarOrientationAngular);
     chart->addAxis(radius, QPolarChart::PolarOrientationRadial);
-    series->attachAxis(angle);
-    series->attachAxis(radius);
+    for (QLineSeries *series : {left, right}) {
+        series->attachAxis(angle);
+        series->attachAxis(radius);
+    }
     return view(chart, parent);
 }
 
@@ -79,7 +89,7 @@ QChartView *materialsBars(const characterization::MaterialsReport &report, QWidg
     chart->addSeries(series);
     auto *x = new QBarCategoryAxis;
     x->append(names);
-    x->setLabelsAngle(-45);
+    x->setLabelsAngle(-90);
     auto *y = new QValueAxis;
     y->setRange(std::floor(lo / 5.0) * 5.0 - 5.0, 0);
     y->setTitleText(tr("dB"));

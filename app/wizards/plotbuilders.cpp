@@ -165,6 +165,7 @@ void rangeImage(QCustomPlot *plot, const RangeReport &report)
     plot->xAxis->setLabel(tr("range bin (m)"));
     plot->yAxis->setLabel(tr("true range (m)"));
     plot->rescaleAxes();
+    plot->xAxis->setRange(0, std::max(1.0, last * 1.3)); // the bins beyond the farthest step hold only noise
     plot->replot();
 }
 
@@ -253,6 +254,7 @@ void materialsSpectra(QCustomPlot *plot, const MaterialsReport &report)
     plot->xAxis->setLabel(tr("range (m)"));
     plot->yAxis->setLabel(tr("level (dBFS)"));
     plot->xAxis->setRange(0, std::max(1.0, report.reflectorM * 1.6));
+    plot->yAxis->setRange(std::max(-100.0, plot->yAxis->range().lower), plot->yAxis->range().upper + 3);
     showLegend(plot);
     plot->replot();
 }

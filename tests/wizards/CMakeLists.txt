@@ -6,5 +6,6 @@ if(TARGET radar_wizards)
       runner_test.cpp
       qtinstrument_test.cpp
       wizard_test.cpp
+      screenshots_test.cpp
     LIBS radar_wizards radar_driver radar_recording Qt6::Test)
 endif()

@@ -1,0 +1,53 @@
+// The user guide's pictures: each wizard run on the simulator offscreen with coarse steps, its
+// results page saved as docs/images/wizard-PROCEDURE.png. Only when RADAR_WIZARD_SCREENSHOTS
+// names the folder to write to; otherwise the test checks that every wizard reaches its results.
+#include "characterizewizard.h"
+#include "resultspage.h"
+#include "waitfor.h"
+#include "wizardcontext.h"
+
+#include "radarserver.h"
+
+#include <QDir>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+using namespace radar;
+using namespace radar::wizards;
+
+namespace {
+void runToResults(ProcedureKind kind, const QString &args)
+{
+    server::ServerOptions o;
+    o.backend = "sim";
+    o.host = "127.0.0.1";
+    o.port = 0;
+    o.fast = true;
+    o.quiet = true;
+    server::RadarServer srv(o);
+    std::string startError;
+    ASSERT_TRUE(srv.start(startError)) << startError;
+    client::RadarClient client;
+    client.connectToServer("127.0.0.1", srv.port());
+    QTemporaryDir dir;
+    CharacterizeWizard wizard(kind, &client, true);
+    wizard.context()->recordingFolder = dir.path();
+    wizard.show();
+    QString error;
+    ASSERT_TRUE(wizard.startAutomatically(args, error)) << error.toStdString();
+    ASSERT_TRUE(test::waitFor([&] { return wizard.currentId() == CharacterizeWizard::Results; }, 120000))
+        << procedureName(kind).toStdString() << " stuck at page " << wizard.currentId();
+    EXPECT_FALSE(wizard.resultsPage()->figures().empty());
+    const QString folder = qEnvironmentVariable("RADAR_WIZARD_SCREENSHOTS");
+    if (!folder.isEmpty()) {
+        QTest::qWait(300); // let the charts lay out
+        EXPECT_TRUE(wizard.grab().save(QDir(folder).filePath("wizard-" + procedureName(kind) + ".png")));
+    }
+}
+} // namespace
+
+TEST(WizardScreens, RangeReachesItsResults) { runToResults(ProcedureKind::Range, "--from 0.5 --to 5.5 --step 0.25 --per-step 3"); }
+TEST(WizardScreens, MaterialsReachItsResults) { runToResults(ProcedureKind::Materials, "--per-sample 3"); }
+TEST(WizardScreens, VisibilityReachesItsResults) { runToResults(ProcedureKind::Visibility, "--angles -50:50:5 --per-angle 3"); }
+TEST(WizardScreens, BeamReachesItsResults) { runToResults(ProcedureKind::Beam, "--pan -40:40:4 --tilt 0 --per-node 3"); }
