@@ -8,8 +8,8 @@
 
 namespace radar {
 
-Cfar::Cfar(const DetectorConfig &config, int cellScale)
-    : m_config(config), m_cellScale(std::max(1, cellScale)), m_guard(m_cellScale * config.guardCells),
+Cfar::Cfar(const DetectorConfig &config, int cellScale, int looks)
+    : m_config(config), m_cellScale(std::max(1, cellScale)), m_looks(std::max(1, looks)), m_guard(m_cellScale * config.guardCells),
       m_training(m_cellScale * config.trainingCells)
 {
 }
@@ -17,6 +17,30 @@ Cfar::Cfar(const DetectorConfig &config, int cellScale)
 double Cfar::caAlpha(int n, double pfa)
 {
     return n * (std::pow(pfa, -1.0 / n) - 1.0);
+}
+
+double Cfar::caAlphaLooks(int n, int looks, double pfa)
+{
+    if (looks <= 1)
+        return caAlpha(n, pfa);
+    const double nl = static_cast<double>(n) * looks;
+    // Pfa(t) = sum_{k=0}^{L-1} C(nL+k-1, k) t^k (1+t)^-(nL+k), in logs; falls monotonically with t.
+    const auto pfaOf = [&](double t) {
+        double sum = 0.0;
+        for (int k = 0; k < looks; ++k) {
+            const double logC = std::lgamma(nl + k) - std::lgamma(k + 1.0) - std::lgamma(nl);
+            sum += std::exp(logC + k * std::log(t) - (nl + k) * std::log1p(t));
+        }
+        return sum;
+    };
+    double lo = 0.0, hi = 1.0;
+    while (pfaOf(hi) > pfa && hi < 1e12)
+        hi *= 2.0;
+    for (int iter = 0; iter < 100; ++iter) {
+        const double mid = 0.5 * (lo + hi);
+        (pfaOf(mid) > pfa ? lo : hi) = mid;
+    }
+    return n * 0.5 * (lo + hi);
 }
 
 double Cfar::osAlpha(int n, int k, double pfa)
@@ -49,7 +73,7 @@ double Cfar::alphaFor(int n) const
     if (n < 1)
         return 1e30; // no reference cells: nothing can be declared
     const bool os = m_config.cfarKind == CfarKind::OrderedStatistic;
-    return os ? osAlpha(n, osRank(n), m_config.falseAlarmProbability) : caAlpha(n, m_config.falseAlarmProbability);
+    return os ? osAlpha(n, osRank(n), m_config.falseAlarmProbability) : caAlphaLooks(n, m_looks, m_config.falseAlarmProbability);
 }
 
 void Cfar::prepare(int size, int lo, int hi)

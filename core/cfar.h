@@ -18,7 +18,11 @@ namespace radar {
 class Cfar {
 public:
     Cfar() = default;
-    Cfar(const DetectorConfig &config, int cellScale);
+    // `looks`: how many independent power spectra each cell averages (the ramps of a capture in
+    // per-ramp mode, 1 otherwise). Averaged noise fluctuates less, so the same false-alarm
+    // probability needs a lower CA threshold; with the one-look alpha, per-ramp detection set its
+    // threshold ~3.5 dB too high and saw nothing in the default room.
+    Cfar(const DetectorConfig &config, int cellScale, int looks = 1);
 
     // threshold[i] for every i in [lo, hi] (0 elsewhere), from power over [0, power.size()).
     // The per-cell geometry is computed once for a given (size, lo, hi) and reused.
@@ -27,6 +31,9 @@ public:
     double noiseAt(const std::vector<float> &threshold, int i) const;
 
     static double caAlpha(int trainingCells, double pfa);
+    // CA-CFAR alpha for cells that average `looks` exponential powers (gamma distributed): solves
+    // sum_{k<L} C(nL+k-1, k) t^k / (1+t)^(nL+k) = pfa for t = alpha / n; looks 1 is caAlpha.
+    static double caAlphaLooks(int trainingCells, int looks, double pfa);
     static double osAlpha(int trainingCells, int rank, double pfa);
     int osRank(int trainingCells) const;
 
@@ -39,6 +46,7 @@ private:
 
     DetectorConfig m_config;
     int m_cellScale = 1;
+    int m_looks = 1;
     int m_guard = 0, m_training = 0;   // in bins
     int m_size = -1, m_lo = 0, m_hi = -1;
     std::vector<float> m_alpha;        // per cell in [lo, hi]

@@ -48,7 +48,7 @@ Detector::Detector(const IfProcessor &processor)
     : m_config(processor.config().detector),
       m_refiner(processor.config().processing.window, processor.windowLength(), processor.derived().fftLength,
                 refinerInput(processor)),
-      m_cfar(m_config, resolutionCellBins(processor)),
+      m_cfar(m_config, resolutionCellBins(processor), processor.averagedRamps()),
       m_binM(processor.derived().binM),
       m_combBins(combSpacingBins(processor))
 {

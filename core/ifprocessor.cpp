@@ -100,6 +100,11 @@ void IfProcessor::processWhole(std::span<const std::int16_t> codes)
                         m_spectrum.db.data());
 }
 
+int IfProcessor::averagedRamps() const
+{
+    return m_perRamp ? std::max(1, rampCount(m_config, m_derived)) : 1;
+}
+
 void IfProcessor::processRamps()
 {
     const bool triangle = !m_up.db.empty();

@@ -33,6 +33,7 @@ public:
     const DerivedParams &derived() const { return m_derived; }
     int windowLength() const { return m_windowLength; } // samples the window spans
     bool perRamp() const { return m_perRamp; }            // per-ramp mode in effect
+    int averagedRamps() const;                           // power spectra averaged per bin (1 whole)
     std::vector<double> rangeAxis() const;               // metres per bin
 
 private:
