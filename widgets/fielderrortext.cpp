@@ -54,12 +54,6 @@ QString FieldErrorText::text(const FieldError &e)
         return tr("samples %1 x divider %2 = %3 exceeds the %4-sample capture buffer; allowed at most %5 samples with "
                   "divider %6")
             .arg(a[0], a[1], a[2], a[3], a[4], a[5]);
-    if (e.rule == "ramp_samples" && needs(2))
-        return tr("per-ramp processing needs at least 8 valid samples per ramp; this configuration has %1 samples per "
-                  "ramp and %2 invalid")
-            .arg(a[0], a[1]);
-    if (e.rule == "ramp_whole" && needs(1))
-        return tr("per-ramp processing needs at least one whole ramp; the capture holds %1").arg(a[0]);
     if (e.rule == "not_object")
         return tr("a configuration must be a JSON object");
     if (e.rule == "unknown_key" && needs(1))

@@ -30,7 +30,6 @@ TEST(FieldErrorText, EnglishEqualsCoreForEveryRule)
         [](RadarConfig &c) { c.detector.trainingCells = 0; },
         [](RadarConfig &c) { c.detector.falseAlarmProbability = 0.9; },
         [](RadarConfig &c) { c.detector.osRank = 99; },
-        [](RadarConfig &c) { c.processing.ramps = RampProcessing::PerRamp; c.adc.samples = 48; },
     };
     for (const auto &spoil : spoilers) {
         RadarConfig c;
