@@ -25,7 +25,7 @@ add_library(radar_workbench_lib STATIC
 )
 target_include_directories(radar_workbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(radar_workbench_lib
-  PUBLIC radar_widgets radar_client radar_driver radar_recording radar_mapinputs radar_mapping Qt6::Widgets
+  PUBLIC radar_widgets radar_client radar_driver radar_recording radar_mapinputs radar_mapping radar_wizards Qt6::Widgets
   PRIVATE PkgConfig::FFTW3F nlohmann_json::nlohmann_json)
 target_compile_definitions(radar_workbench_lib PRIVATE RADAR_WORKBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 radar_set_warnings(radar_workbench_lib)

@@ -1,5 +1,6 @@
 // radar-workbench: the Qt GUI for live lab tuning (docs/cli.md).
 #include "benchmark.h"
+#include "characterizemenu.h"
 #include "mainwindow.h"
 #include "mapfeeder.h"
 #include "options.h"
@@ -114,11 +115,16 @@ int main(int argc, char **argv)
     if (options.screenshotPath.isEmpty() && options.benchmarkS < 0)
         window.restoreLayout();
     window.show();
+    if (!options.characterize.isEmpty() && !radar::wizards::startCharacterize(options.characterize, options.characterizeArgs, &window,
+                                                                              session.client(), session.embedded(), error)) {
+        std::fprintf(stderr, "radar-workbench: %s\n", qPrintable(error));
+        return 2;
+    }
 
     int exitCode = 0;
     if (options.quitAfterS > 0) {
         QTimer::singleShot(static_cast<int>(options.quitAfterS * 1000), &app, [&] {
-            if (!options.screenshotPath.isEmpty() && !window.grab().save(options.screenshotPath)) {
+            if (!options.screenshotPath.isEmpty() && !radar::wizards::screenshotTarget(&window)->grab().save(options.screenshotPath)) {
                 std::fprintf(stderr, "radar-workbench: cannot write the screenshot %s\n", qPrintable(options.screenshotPath));
                 exitCode = 1;
             }

@@ -2,6 +2,7 @@
 #include "mainwindow.h"
 
 #include "aboutdialog.h"
+#include "characterizemenu.h"
 #include "session.h"
 
 #include "connectionpanel.h"
@@ -61,6 +62,7 @@ void MainWindow::buildMenus()
     m_viewMenu->addSeparator();
     buildLanguageMenu(m_viewMenu->addMenu(tr("&Language")));
 
+    radar::wizards::installCharacterizeMenu(this, m_session->client(), m_session->embedded());
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&User guide"), QKeySequence(Qt::Key_F1), this, &MainWindow::showGuide);
     help->addAction(tr("&About"), this, &MainWindow::showAbout);

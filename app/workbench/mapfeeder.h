@@ -30,7 +30,7 @@ class MapFeeder : public QObject, public widgets::FrameSink {
     Q_OBJECT
 public:
     struct Settings {
-        mapping::Algorithm algorithm = mapping::Algorithm::Radar;
+        mapping::Algorithm algorithm = mapping::Algorithm::Focused; // radar-map's default too (docs/mapping.md)
         mapping::MappingParams params;   // the thesis' values by default
         bool rangesFromDerived = true;   // false: params' own range limits
         bool perRamp = true;             // radar-map's default IF processing (--ramps ramp)

@@ -73,7 +73,9 @@ ParseResult parseOptions(const QStringList &args, Options &out, QString &message
     const QCommandLineOption map(QStringLiteral("map"), QStringLiteral("Show the live map, fed by the core mapping engine from the frames' poses."));
     const QCommandLineOption drive(QStringLiteral("drive"), QStringLiteral("Start the simulated scene's trajectory at once (SIMulation:DRIVe ON); implies --map."));
     const QCommandLineOption exportMap(QStringLiteral("export-map"), QStringLiteral("When the program quits, write the live map as radar-map does: PREFIX.yaml, PREFIX.pgm and PREFIX.png."), QStringLiteral("PREFIX"));
-    for (const auto &o : {help, version, connect, sim, replay, tokenFile, lang, shot, quit, bench, fast, map, drive, exportMap})
+    const QCommandLineOption characterize(QStringLiteral("characterize"), QStringLiteral("Open that characterization wizard and start it with its defaults: beam, range, materials or visibility."), QStringLiteral("PROCEDURE"));
+    const QCommandLineOption characterizeArgs(QStringLiteral("characterize-args"), QStringLiteral("The wizard's parameters in radar-characterize's option names, e.g. \"--pan -30:30:2 --tilt 0\"."), QStringLiteral("OPTIONS"));
+    for (const auto &o : {help, version, connect, sim, replay, tokenFile, lang, shot, quit, bench, fast, map, drive, exportMap, characterize, characterizeArgs})
         p.addOption(o);
     if (hasTokenArgument(args)) {
         message = QStringLiteral("--token is not accepted: a token on the command line is visible to every user (ps); "
@@ -156,6 +158,16 @@ ParseResult parseOptions(const QStringList &args, Options &out, QString &message
         }
     }
     out.fast = p.isSet(fast) || out.benchmarkS > 0;
+    out.characterize = p.value(characterize);
+    out.characterizeArgs = p.value(characterizeArgs);
+    if (p.isSet(characterize) && !QStringList{"beam", "range", "materials", "visibility"}.contains(out.characterize)) {
+        message = QStringLiteral("--characterize \"%1\" is not a procedure; use beam, range, materials or visibility").arg(out.characterize);
+        return ParseResult::Error;
+    }
+    if (p.isSet(characterizeArgs) && !p.isSet(characterize)) {
+        message = QStringLiteral("--characterize-args needs --characterize PROCEDURE");
+        return ParseResult::Error;
+    }
     out.drive = p.isSet(drive);
     if (out.drive && out.source == Options::Source::Replay) {
         message = QStringLiteral("--drive starts a simulated drive; a --replay plays its recorded poses instead, use --map with it");

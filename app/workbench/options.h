@@ -24,6 +24,8 @@ struct Options {
     bool map = false;         // --map (also --drive and --export-map): the live map view
     bool drive = false;       // --drive: SIMulation:DRIVe ON at once
     QString exportMapPrefix;  // --export-map: PREFIX.yaml, .pgm and .png when the program quits
+    QString characterize;     // --characterize: open and start that wizard (app/wizards)
+    QString characterizeArgs; // --characterize-args: its parameters as radar-characterize's options
 };
 
 enum class ParseResult { Run, Help, Version, Error };
