@@ -59,6 +59,7 @@ foreach(entry IN LISTS RADAR_MAN_PAGES)
   endif()
   # No display, no user settings and the C locale: the page is the same on every machine.
   add_custom_command(OUTPUT ${page}.gz
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/man
     COMMAND ${CMAKE_COMMAND} -E env LC_ALL=C LANGUAGE= QT_QPA_PLATFORM=offscreen
       ${RADAR_HELP2MAN} --no-info --section=1 --name=${name} ${extra} --output=${page} ${runner}
     COMMAND ${RADAR_GZIP} -9nf ${page}
