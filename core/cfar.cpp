@@ -14,6 +14,22 @@ Cfar::Cfar(const DetectorConfig &config, int cellScale, int looks)
 {
 }
 
+namespace {
+// The x >= 0 where a falling false-alarm curve pfaOf(x) reaches pfa: bracket, then bisect.
+template<typename F>
+double solveFalling(const F &pfaOf, double pfa)
+{
+    double lo = 0.0, hi = 1.0;
+    while (pfaOf(hi) > pfa && hi < 1e12)
+        hi *= 2.0;
+    for (int iter = 0; iter < 100; ++iter) {
+        const double mid = 0.5 * (lo + hi);
+        (pfaOf(mid) > pfa ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+} // namespace
+
 double Cfar::caAlpha(int n, double pfa)
 {
     return n * (std::pow(pfa, -1.0 / n) - 1.0);
@@ -33,14 +49,7 @@ double Cfar::caAlphaLooks(int n, int looks, double pfa)
         }
         return sum;
     };
-    double lo = 0.0, hi = 1.0;
-    while (pfaOf(hi) > pfa && hi < 1e12)
-        hi *= 2.0;
-    for (int iter = 0; iter < 100; ++iter) {
-        const double mid = 0.5 * (lo + hi);
-        (pfaOf(mid) > pfa ? lo : hi) = mid;
-    }
-    return n * 0.5 * (lo + hi);
+    return n * solveFalling(pfaOf, pfa);
 }
 
 double Cfar::osAlpha(int n, int k, double pfa)
@@ -52,14 +61,7 @@ double Cfar::osAlpha(int n, int k, double pfa)
             logP += std::log((n - i) / (n - i + alpha));
         return std::exp(logP);
     };
-    double lo = 0.0, hi = 1.0;
-    while (pfaOf(hi) > pfa && hi < 1e12)
-        hi *= 2.0;
-    for (int iter = 0; iter < 100; ++iter) {
-        const double mid = 0.5 * (lo + hi);
-        (pfaOf(mid) > pfa ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
+    return solveFalling(pfaOf, pfa);
 }
 
 int Cfar::osRank(int n) const
