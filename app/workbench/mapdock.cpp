@@ -17,6 +17,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <cmath>
+
 namespace radar::workbench {
 namespace {
 // The algorithms this build's engine knows, in the order offered.
@@ -27,6 +29,13 @@ QList<mapping::Algorithm> knownAlgorithms()
         if (auto a = mapping::parseAlgorithm(name))
             out << *a;
     return out;
+}
+
+// A trajectory's heading keeps turning past 360 (a drive of loops reads 450); people read 0-360.
+double compassHeadingDeg(double deg)
+{
+    const double h = std::fmod(deg, 360.0);
+    return h < 0 ? h + 360.0 : h;
 }
 
 QString algorithmLabel(mapping::Algorithm a)
@@ -182,7 +191,7 @@ void MapDock::refresh()
         const Pose &p = h.lastPose();
         const QLocale l;
         m_pose->setText(tr("x %1 m, y %2 m, heading %3°, sweeper %4°, pan %5°")
-                            .arg(l.toString(p.x, 'f', 2), l.toString(p.y, 'f', 2), l.toString(p.headingDeg, 'f', 1),
+                            .arg(l.toString(p.x, 'f', 2), l.toString(p.y, 'f', 2), l.toString(compassHeadingDeg(p.headingDeg), 'f', 1),
                                  l.toString(h.lastSweeperDeg(), 'f', 1), l.toString(h.lastPanDeg(), 'f', 1)));
     } else {
         m_pose->setText(QString());
