@@ -12,6 +12,7 @@ add_library(radar_core STATIC
   kernels.cpp
   numbertext.cpp
   radarconfig.cpp
+  rangecalibration.cpp
   scpitoken.cpp
   sharpening.cpp
   signalchain.cpp

@@ -109,7 +109,7 @@ Target Detector::refine(const Spectrum &s, int k) const
                                         : m_refiner.refinePower(s.power, k);
     Target t;
     t.bin = k + r.offset;
-    t.rangeM = t.bin * m_binM;
+    t.rangeM = (t.bin * m_binM - m_rangeOffsetM) / m_rangeScale;
     t.levelDb = s.db[k] + r.levelGainDb;
     if (m_config.mode == DetectorMode::Cfar) {
         const double noise = m_cfar.noiseAt(m_threshold, k);
@@ -117,6 +117,12 @@ Target Detector::refine(const Spectrum &s, int k) const
             t.snrDb = s.db[k] - fastPowerToDb(static_cast<float>(noise));
     }
     return t;
+}
+
+void Detector::setRangeCalibration(const RangeCalibration *calibration)
+{
+    m_rangeScale = calibration ? calibration->scale : 1.0;
+    m_rangeOffsetM = calibration ? calibration->offsetM : 0.0;
 }
 
 const std::vector<Target> &Detector::detect(const Spectrum &s)

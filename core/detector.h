@@ -4,6 +4,7 @@
 
 #include "cfar.h"
 #include "ifprocessor.h"
+#include "rangecalibration.h"
 #include "subbinrefiner.h"
 #include "target.h"
 
@@ -21,6 +22,10 @@ public:
     // false. Returns a reference to an internal buffer, valid until the next call.
     const std::vector<Target> &detect(const Spectrum &spectrum);
 
+    // Targets' rangeM through the calibration's inverse (their bin stays the radar's);
+    // nullptr = the radar's own ranges.
+    void setRangeCalibration(const RangeCalibration *calibration);
+
 private:
     void findPeaks(const Spectrum &spectrum, int lo, int hi);
     bool isCombPeak(const std::vector<float> &power, int k, int lo, int hi) const;
@@ -30,6 +35,7 @@ private:
     SubBinRefiner m_refiner;
     Cfar m_cfar;
     double m_binM = 0;
+    double m_rangeScale = 1, m_rangeOffsetM = 0; // the calibration's: rangeM = (bin * binM - offset) / scale
     int m_combBins = 1; // whole capture of several ramps: spacing of its comb lines
     std::vector<int> m_peaks;
     std::vector<float> m_threshold;

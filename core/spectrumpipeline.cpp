@@ -21,7 +21,7 @@ bool SpectrumPipeline::addConfig(std::uint32_t configId, const RadarConfig &conf
     }
     Entry entry;
     entry.config = config;
-    m_entries[configId] = std::move(entry);
+    m_entries.insert_or_assign(configId, std::move(entry));
     while (m_capacity > 0 && m_entries.size() > m_capacity)
         m_entries.erase(m_entries.begin());
     return true;
@@ -54,8 +54,19 @@ bool SpectrumPipeline::addConfigJson(std::uint32_t configId, std::string_view js
 void SpectrumPipeline::setAdjust(Adjust adjust)
 {
     m_adjust = std::move(adjust);
-    for (auto &[id, entry] : m_entries)
+    for (auto &[id, entry] : m_entries) {
+        entry.detector.reset();
         entry.processor.reset();
+    }
+}
+
+void SpectrumPipeline::setRangeCalibration(const std::optional<RangeCalibration> &calibration)
+{
+    m_calibration = calibration;
+    for (auto &[id, entry] : m_entries) {
+        if (entry.detector)
+            entry.detector->setRangeCalibration(m_calibration ? &*m_calibration : nullptr);
+    }
 }
 
 SpectrumPipeline::Entry &SpectrumPipeline::prepare(Entry &entry)
@@ -94,11 +105,17 @@ IfProcessor *SpectrumPipeline::processor(std::uint32_t configId)
 
 bool SpectrumPipeline::process(const Frame &frame, Result &out)
 {
-    auto it = m_entries.find(frame.configId);
+    return process(frame, frame.configId, out);
+}
+
+bool SpectrumPipeline::process(const Frame &frame, std::uint32_t configId, Result &out)
+{
+    auto it = m_entries.find(configId);
     if (it == m_entries.end())
         return false;
     Entry &entry = prepare(it->second);
     out.processor = entry.processor.get();
+    out.configId = configId;
     if (frame.kind == FrameKind::If) {
         const Spectrum &s = entry.processor->process(frame.ifCodes);
         out.db = &s.db;
@@ -118,6 +135,42 @@ bool SpectrumPipeline::process(const Frame &frame, Result &out)
         const double top = std::min(kIfHighEdgeHz, d.sampleRateHz / 2.0);
         out.lastBandBin = std::clamp(static_cast<int>(std::floor(top / d.binHz)), out.firstBandBin, d.binCount - 2);
     }
+    return true;
+}
+
+const std::vector<Target> &SpectrumPipeline::detect(const Result &result)
+{
+    auto it = m_entries.find(result.configId);
+    if (!result.spectrum || it == m_entries.end() || !it->second.processor)
+        return m_noTargets;
+    Entry &entry = it->second;
+    if (!entry.detector) {
+        entry.detector = std::make_unique<Detector>(*entry.processor);
+        entry.detector->setRangeCalibration(m_calibration ? &*m_calibration : nullptr);
+    }
+    return entry.detector->detect(*result.spectrum);
+}
+
+bool SpectrumPipeline::toSpectrumFrame(const Frame &frame, std::string_view configJson, Frame &out, std::string &error)
+{
+    if (frame.kind == FrameKind::Spectrum) {
+        out = frame;
+        return true;
+    }
+    if (!has(frame.configId) && !addConfigJson(frame.configId, configJson, error))
+        return false;
+    Result r;
+    process(frame, r);
+    out.seq = frame.seq;
+    out.tNs = frame.tNs;
+    out.configId = frame.configId;
+    out.sweeperDeg = frame.sweeperDeg;
+    out.panDeg = frame.panDeg;
+    out.tiltDeg = frame.tiltDeg;
+    out.pose = frame.pose;
+    out.kind = FrameKind::Spectrum;
+    out.ifCodes.clear();
+    out.spectrumDb = *r.db;
     return true;
 }
 

@@ -3,17 +3,23 @@
 // exporters, radar-map and the workbench's live data. An IF frame is processed by core's
 // IfProcessor for the configuration it was taken with, one processor per config_id, made on
 // first use and kept (an IfProcessor allocates its plan and buffers once); a spectrum frame
-// is passed on as recorded, with its configuration's bin size and band.
+// is passed on as recorded, with its configuration's bin size and band. Detection runs with a
+// Detector per config_id too, and its targets' ranges go through the user's range calibration
+// (rangecalibration.h) when one is set, so every consumer reports the same calibrated ranges.
 
 #include "derivedparams.h"
+#include "detector.h"
 #include "frame.h"
 #include "ifprocessor.h"
 #include "radarconfig.h"
+#include "rangecalibration.h"
+#include "target.h"
 
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,12 +61,29 @@ public:
         const std::vector<float> *db = nullptr;  // dBFS per bin, valid until the next process()
         const Spectrum *spectrum = nullptr;      // IF frames: power and bins too; else nullptr
         const IfProcessor *processor = nullptr;  // the frame's processor (for a Detector)
+        std::uint32_t configId = 0;              // the configuration it was processed with
         double binM = 0;
         int firstBandBin = 0;
         int lastBandBin = 0;
     };
     // False when the frame's config_id was never added.
     bool process(const Frame &frame, Result &out);
+    // The same with configuration `configId` instead of the frame's own (a frame that overtook
+    // its configuration, processed with the newest one).
+    bool process(const Frame &frame, std::uint32_t configId, Result &out);
+
+    // The targets of a processed IF frame by the Detector of its configuration (made on first
+    // use), strongest first, ranges calibrated; empty for a spectrum frame (no power to refine
+    // on). Valid until the next detect().
+    const std::vector<Target> &detect(const Result &result);
+    // Applied to detect()'s ranges from now on; nullopt = the radar's own ranges.
+    void setRangeCalibration(const std::optional<RangeCalibration> &calibration);
+    const std::optional<RangeCalibration> &rangeCalibration() const { return m_calibration; }
+
+    // An IF frame as a SPECTRUM frame (header kept, dBFS per bin), a spectrum frame as it is.
+    // `configJson` (CONFigure:ALL?'s text, a recording's configs.json) is added the first time
+    // the frame's config_id is met. False with `error` when it is not a usable configuration.
+    bool toSpectrumFrame(const Frame &frame, std::string_view configJson, Frame &out, std::string &error);
 
     // How many IfProcessors were made so far (the cache's test).
     std::size_t processorsMade() const { return m_made; }
@@ -71,11 +94,14 @@ private:
         RadarConfig processing;  // after the adjustment
         DerivedParams derived;
         std::unique_ptr<IfProcessor> processor;
+        std::unique_ptr<Detector> detector; // made by detect(), with the processor
     };
     Entry &prepare(Entry &entry);
 
     std::map<std::uint32_t, Entry> m_entries;
     Adjust m_adjust;
+    std::optional<RangeCalibration> m_calibration;
+    std::vector<Target> m_noTargets;
     std::size_t m_capacity = 0;
     std::size_t m_made = 0;
 };

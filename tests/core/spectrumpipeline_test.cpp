@@ -140,3 +140,77 @@ TEST(SpectrumPipeline, CapacityKeepsTheNewestIds)
     EXPECT_TRUE(pipeline.has(2));
     EXPECT_TRUE(pipeline.has(3));
 }
+
+TEST(SpectrumPipeline, DetectedRangesGoThroughTheCalibrationAndBinsStayRaw)
+{
+    RadarConfig config;
+    config.processing.padding = 4;
+    SpectrumPipeline pipeline;
+    std::string error;
+    ASSERT_TRUE(pipeline.addConfig(3, config, error)) << error;
+    const DerivedParams d = derive(config);
+    std::mt19937 rng(3);
+    const double f = 5.0 / d.rangePerHzM; // a tone at 5 m
+    const auto codes = test::makeCapture(config.adc.samples, d.sampleRateHz, {{f, 1000, 0.3}}, 0.5, rng);
+    SpectrumPipeline::Result r;
+    ASSERT_TRUE(pipeline.process(ifFrame(3, codes), r));
+    ASSERT_FALSE(pipeline.detect(r).empty());
+    const Target raw = pipeline.detect(r).front();
+    EXPECT_NEAR(raw.rangeM, 5.0, 0.5 * d.binM);
+    EXPECT_DOUBLE_EQ(raw.rangeM, raw.bin * r.binM) << "without a calibration the radar's own range";
+    RangeCalibration c;
+    c.scale = 1.02;
+    c.offsetM = 0.05;
+    pipeline.setRangeCalibration(c);
+    ASSERT_TRUE(pipeline.process(ifFrame(3, codes), r));
+    const Target calibrated = pipeline.detect(r).front();
+    EXPECT_DOUBLE_EQ(calibrated.bin, raw.bin) << "raw bins stay raw";
+    EXPECT_NEAR(calibrated.rangeM, (raw.rangeM - 0.05) / 1.02, 1e-12);
+    EXPECT_DOUBLE_EQ(calibrated.levelDb, raw.levelDb);
+    // Cleared: the radar's ranges again (a detector made before and after alike).
+    pipeline.setRangeCalibration(std::nullopt);
+    ASSERT_TRUE(pipeline.process(ifFrame(3, codes), r));
+    EXPECT_DOUBLE_EQ(pipeline.detect(r).front().rangeM, raw.rangeM);
+    // A spectrum frame has no power to refine on: no targets, as before the pipeline.
+    Frame s;
+    s.kind = FrameKind::Spectrum;
+    s.configId = 3;
+    s.spectrumDb.assign(static_cast<std::size_t>(d.binCount), -80.0f);
+    ASSERT_TRUE(pipeline.process(s, r));
+    EXPECT_TRUE(pipeline.detect(r).empty());
+}
+
+TEST(SpectrumPipeline, ToSpectrumFrameAddsTheConfigurationOnceAndKeepsTheHeader)
+{
+    SpectrumPipeline pipeline;
+    std::mt19937 rng(4);
+    const RadarConfig config;
+    const auto codes = test::makeCapture(config.adc.samples, derive(config).sampleRateHz, {{10000, 800, 0.2}}, 1.0, rng);
+    Frame in = ifFrame(5, codes);
+    in.seq = 17;
+    in.panDeg = 3.5f;
+    in.pose = {1, 2, 3, 90};
+    Frame out;
+    std::string error;
+    ASSERT_TRUE(pipeline.toSpectrumFrame(in, toJson(config, 5).dump(), out, error)) << error;
+    EXPECT_EQ(out.kind, FrameKind::Spectrum);
+    EXPECT_TRUE(out.ifCodes.empty());
+    EXPECT_EQ(out.seq, 17u);
+    EXPECT_EQ(out.configId, 5u);
+    EXPECT_EQ(out.panDeg, 3.5f);
+    EXPECT_EQ(out.pose.headingDeg, 90.0f);
+    EXPECT_EQ(out.spectrumDb, IfProcessor(config).process(codes).db);
+    // Known now: the text is not read again (a bad one would be refused otherwise).
+    ASSERT_TRUE(pipeline.toSpectrumFrame(in, "not json", out, error)) << error;
+    EXPECT_EQ(pipeline.processorsMade(), 1u);
+    Frame other = ifFrame(6, codes);
+    EXPECT_FALSE(pipeline.toSpectrumFrame(other, R"({"adc": {"samples": 3}})", out, error));
+    EXPECT_NE(error.find("config_id 6"), std::string::npos) << error;
+    // A spectrum frame passes as it is, without a configuration.
+    Frame s;
+    s.kind = FrameKind::Spectrum;
+    s.configId = 99;
+    s.spectrumDb = {1, 2, 3};
+    ASSERT_TRUE(pipeline.toSpectrumFrame(s, "", out, error));
+    EXPECT_EQ(out.spectrumDb, s.spectrumDb);
+}
