@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <map>
+#include <mutex>
+#include <tuple>
 
 namespace radar {
 
@@ -64,6 +67,92 @@ double Cfar::osAlpha(int n, int k, double pfa)
     return solveFalling(pfaOf, pfa);
 }
 
+namespace {
+
+// Q_L(x) = P(gamma(L, 1) > x) = e^-x sum_{j<L} x^j / j!, for whole L >= 1.
+double gammaSurvival(int looks, double x)
+{
+    double term = 1.0, sum = 1.0;
+    for (int j = 1; j < looks; ++j) {
+        term *= x / j;
+        sum += term;
+    }
+    return std::exp(-x) * sum;
+}
+
+// P_L(x) = 1 - Q_L(x); below the mode by its series e^-x sum_{j>=L} x^j / j!, which keeps the
+// small values that 1 - Q_L would round away.
+double gammaDistribution(int looks, double x)
+{
+    if (x >= looks)
+        return 1.0 - gammaSurvival(looks, x);
+    double term = std::exp(-x + looks * std::log(x) - std::lgamma(looks + 1.0)), sum = 0.0;
+    for (int j = looks; term > 1e-17 * sum && j < looks + 400; ++j) {
+        sum += term;
+        term *= x / (j + 1);
+    }
+    return sum;
+}
+
+// The k-th of n order statistic's Simpson weights on a grid of z (gamma(L, 1) cells): the
+// false-alarm probability for alpha is then sum_i weight[i] Q_L(alpha z[i]).
+struct OrderStatisticGrid {
+    std::vector<double> z, weight;
+
+    OrderStatisticGrid(int n, int k, int looks)
+    {
+        // Evenly spaced in log z: Q_L(alpha z) falls over a z range of 1/alpha, which an even grid
+        // in z misses for large alpha, while every factor is smooth in log z (powers near 0, an
+        // exponential in the tail). From where the density (at least z^(L k) with L >= 2) is
+        // negligible to far enough into the tail that Q_L(zMax) < 1e-20.
+        const double zMax = looks + 12.0 * std::sqrt(static_cast<double>(looks)) + 50.0;
+        const double sMin = std::log(1e-9), sMax = std::log(zMax);
+        constexpr int kIntervals = 2000; // even, for Simpson's rule
+        const double h = (sMax - sMin) / kIntervals;
+        const double logChoose = std::log(static_cast<double>(k)) + std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0);
+        for (int i = 0; i <= kIntervals; ++i) {
+            const double zi = std::exp(sMin + i * h);
+            const double q = gammaSurvival(looks, zi), p = gammaDistribution(looks, zi);
+            const double logDensity = (looks - 1) * std::log(zi) - zi - std::lgamma(static_cast<double>(looks));
+            const double simpson = (i == 0 || i == kIntervals ? 1.0 : (i % 2 ? 4.0 : 2.0)) * h / 3.0;
+            const double logW = logChoose + (k - 1) * std::log(p) + (n - k) * std::log(q) + logDensity + std::log(zi); // dz = z ds
+            if (p > 0 && q > 0 && logW > -745.0) {
+                z.push_back(zi);
+                weight.push_back(simpson * std::exp(logW));
+            }
+        }
+    }
+};
+
+} // namespace
+
+double Cfar::osAlphaLooks(int n, int k, int looks, double pfa)
+{
+    if (looks <= 1)
+        return osAlpha(n, k, pfa);
+    // Cfar objects are made per configuration and the integral costs a few milliseconds: keep it.
+    using Key = std::tuple<int, int, int, double>;
+    static std::mutex mutex;
+    static std::map<Key, double> solved;
+    const Key key{n, k, looks, pfa};
+    {
+        std::lock_guard lock(mutex);
+        if (const auto it = solved.find(key); it != solved.end())
+            return it->second;
+    }
+    const OrderStatisticGrid grid(n, k, looks);
+    const auto pfaOf = [&](double alpha) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < grid.z.size(); ++i)
+            sum += grid.weight[i] * gammaSurvival(looks, alpha * grid.z[i]);
+        return sum;
+    };
+    const double alpha = solveFalling(pfaOf, pfa);
+    std::lock_guard lock(mutex);
+    solved.emplace(key, alpha);
+    return alpha;
+}
+
 int Cfar::osRank(int n) const
 {
     const int k = m_config.osRank > 0 ? m_config.osRank : (3 * n + 3) / 4;
@@ -75,7 +164,7 @@ double Cfar::alphaFor(int n) const
     if (n < 1)
         return 1e30; // no reference cells: nothing can be declared
     const bool os = m_config.cfarKind == CfarKind::OrderedStatistic;
-    return os ? osAlpha(n, osRank(n), m_config.falseAlarmProbability) : caAlphaLooks(n, m_looks, m_config.falseAlarmProbability);
+    return os ? osAlphaLooks(n, osRank(n), m_looks, m_config.falseAlarmProbability) : caAlphaLooks(n, m_looks, m_config.falseAlarmProbability);
 }
 
 void Cfar::prepare(int size, int lo, int hi)

@@ -4,6 +4,9 @@
 // (square-law detection of complex Gaussian noise):
 //   CA: Pfa = (1 + alpha/N)^-N                      -> alpha = N (Pfa^(-1/N) - 1)
 //   OS: Pfa = prod_{i=0}^{k-1} (N - i) / (N - i + alpha)  (solved for alpha numerically)
+// Cells that average L looks (per-ramp processing averages the capture's ramps) are gamma(L)
+// distributed instead; both alphas then come from the gamma false-alarm equations (caAlphaLooks,
+// osAlphaLooks), or the threshold sits several dB too high.
 // N = training cells on both sides together; cells beyond the spectrum's ends are left out
 // and alpha recomputed for the smaller N. Guard and training cells are counted in resolution
 // cells (1/T of the analysed segment): with zero padding each spans `cellScale` FFT bins, and
@@ -35,6 +38,13 @@ public:
     // sum_{k<L} C(nL+k-1, k) t^k / (1+t)^(nL+k) = pfa for t = alpha / n; looks 1 is caAlpha.
     static double caAlphaLooks(int trainingCells, int looks, double pfa);
     static double osAlpha(int trainingCells, int rank, double pfa);
+    // OS-CFAR alpha for cells that average `looks` exponential powers: with z the reference
+    // cells' k-th smallest (in units of the per-look mean, gamma(L, 1) distributed cells),
+    //   Pfa = integral Q_L(alpha z) k C(n,k) P_L(z)^(k-1) Q_L(z)^(n-k) g_L(z) dz,
+    // g_L the gamma(L) density, P_L its distribution, Q_L = 1 - P_L = e^-x sum_{j<L} x^j / j!.
+    // No closed form for L > 1: the integral by Simpson's rule on a fixed grid, alpha by
+    // bisection; looks 1 is osAlpha. Solved once per (n, k, L, pfa) in a process, then kept.
+    static double osAlphaLooks(int trainingCells, int rank, int looks, double pfa);
     int osRank(int trainingCells) const;
 
 private:
