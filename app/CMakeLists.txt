@@ -1,7 +1,8 @@
 # The programs. Each lives in its own folder with its own target:
 #   workbench/ radar-workbench (Qt GUI)     record/ radar-record     export/ radar-export
 #   map/       radar-map                characterize/ radar-characterize
-foreach(program record export map characterize)
+# clitools/ radar_clitools: what the command-line programs share (stop signal, token file).
+foreach(program clitools record export map characterize)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${program}/CMakeLists.txt)
     add_subdirectory(${program})
   endif()

@@ -9,20 +9,18 @@
 #include "radar/version.h"
 #include "numbertext.h"
 #include "recorder.h"
+#include "stopsignal.h"
 #include "syncclient.h"
+#include "syncdevices.h"
+#include "tokenfile.h"
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <cerrno>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <pthread.h>
 #include <string>
-#include <thread>
 #include <unistd.h>
 
 namespace {
@@ -128,42 +126,10 @@ int parseArguments(int argc, char **argv, Options &o)
     return 0;
 }
 
-std::atomic<bool> g_stop{false};
-
-// Signals are taken by a thread of their own (sigwait), so the network waits in the main
-// thread are never interrupted half way through a frame.
-void startSignalThread()
-{
-    sigset_t set;
-    sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &set, nullptr);
-    std::thread([set] {
-        int sig = 0;
-        sigwait(&set, &sig);
-        g_stop = true;
-    }).detach();
-}
-
 bool authenticate(radar::client::SyncClient &client, const std::string &tokenFile, std::string &error)
 {
-    if (tokenFile.empty())
-        return true;
-    std::ifstream in(tokenFile);
     std::string token;
-    if (!in || !std::getline(in, token)) {
-        error = "cannot read the token file " + tokenFile;
-        return false;
-    }
-    const auto first = token.find_first_not_of(" \t\r");
-    const auto last = token.find_last_not_of(" \t\r");
-    token = first == std::string::npos ? "" : token.substr(first, last - first + 1);
-    if (!client.command("SYST:AUTH \"" + token + "\"", error)) {
-        error = "the server refused the token: " + error;
-        return false;
-    }
-    return true;
+    return tokenFile.empty() || (radar::cli::readTokenFile(tokenFile, token, error) && radar::client::SyncDevices(client).authenticate(token, error));
 }
 
 radar::recording::SessionInfo sessionFor(radar::client::SyncClient &client, const Options &o, const std::string &idn)
@@ -188,7 +154,7 @@ int main(int argc, char **argv)
     std::error_code ec;
     if (std::filesystem::exists(o.out, ec))
         return failure(o.out + " already exists; a recording is never overwritten, choose another name");
-    startSignalThread();
+    radar::cli::startStopSignalThread();
 
     radar::client::SyncClient client;
     std::string error, idn;
@@ -203,7 +169,7 @@ int main(int argc, char **argv)
     if (!o.note.empty())
         recorder.addAnnotation({0, "note", o.note, -1});
 
-    radar::record::RecordSession session(client, recorder, g_stop);
+    radar::record::RecordSession session(client, recorder, radar::cli::stopFlag());
     const bool tty = ::isatty(STDERR_FILENO);
     if (!o.quiet)
         session.setProgress([tty](std::uint64_t written, std::uint64_t missed, double seconds) {
