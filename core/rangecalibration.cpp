@@ -196,6 +196,34 @@ bool saveRangeCalibration(const std::string &path, const RangeCalibration &c, st
     return true;
 }
 
+bool rangeCalibrationFromReport(const nlohmann::json &report, const std::string &date, RangeCalibration &out,
+                                std::string &error)
+{
+    if (!report.is_object() || report.value("procedure", std::string()) != "range") {
+        error = "a range calibration comes from a range-accuracy report (\"procedure\": \"range\"), not from " +
+                (report.is_object() && report.contains("procedure") ? describeJson(report["procedure"]) : std::string("this one"));
+        return false;
+    }
+    const auto fit = report.find("fit");
+    if (fit == report.end() || !fit->is_object()) {
+        error = "the run has no calibration fit: it needs at least 3 estimates beyond the band edge at two or more "
+                "true distances";
+        return false;
+    }
+    nlohmann::json file = {{"format", kFormat}, {"version", kVersion}, {"date", date},
+                           {"server", report.value("server", std::string())},
+                           {"config", report.contains("config") && report["config"].is_object() ? report["config"]
+                                                                                              : nlohmann::json::object()}};
+    for (const char *key : {"scale", "scale_std", "offset_m", "offset_std_m"})
+        file[key] = fit->contains(key) ? (*fit)[key] : nlohmann::json();
+    file["points"] = fit->contains("n") ? (*fit)["n"] : nlohmann::json();
+    if (!rangeCalibrationFromJson(file, out, error)) {
+        error = "the run's fit is not a usable calibration: " + error;
+        return false;
+    }
+    return true;
+}
+
 std::string utcTimestampNow()
 {
     const std::time_t now = std::time(nullptr);

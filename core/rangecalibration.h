@@ -55,6 +55,13 @@ bool loadRangeCalibration(const std::string &path, RangeCalibration &out, std::s
 // Written to a temporary file and renamed: a failed save leaves any old file as it was.
 bool saveRangeCalibration(const std::string &path, const RangeCalibration &calibration, std::string &error);
 
+// The calibration of a range-accuracy report (cli.md's JSON: "procedure" "range", its "fit",
+// "server" and "config"), dated `date`. False with one sentence when the report is of another
+// procedure or its fit failed (fewer than 3 estimates beyond the band edge, one distance only)
+// or lies outside the limits above.
+bool rangeCalibrationFromReport(const nlohmann::json &report, const std::string &date, RangeCalibration &out,
+                                std::string &error);
+
 // Now as ISO 8601 UTC ("2026-12-15T10:02:11Z"), for "date".
 std::string utcTimestampNow();
 

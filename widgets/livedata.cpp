@@ -1,7 +1,5 @@
 #include "livedata.h"
 
-#include "validation.h"
-
 namespace radar::widgets {
 namespace {
 // Only recent configurations matter: frames of older ones are no longer in flight.
@@ -12,16 +10,25 @@ double seconds(std::uint64_t tNs) { return static_cast<double>(tNs) * 1e-9; }
 LiveData::LiveData(QObject *parent)
     : QObject(parent)
 {
+    m_pipeline.setCapacity(kKeptConfigurations);
 }
 
 LiveData::~LiveData() = default;
 
 void LiveData::setConfiguration(const RadarConfig &config, std::uint32_t configId, const DerivedParams &derived)
 {
+    auto known = m_known.find(configId);
+    const bool changed = known == m_known.end() || !(known->second.config == config);
     m_known[configId] = Entry{config, derived};
     m_latestGiven = configId;
     while (m_known.size() > kKeptConfigurations)
         m_known.erase(m_known.begin());
+    if (!changed)
+        return; // the same configuration again (a poll): keep its processor and traces
+    std::string ignored; // an invalid configuration stays out of the pipeline: its frames are skipped
+    m_pipeline.addConfig(configId, config, ignored);
+    if (configId == m_configId)
+        m_haveProcessor = false;
 }
 
 LiveData::LocalProcessing LiveData::localPart(const RadarConfig &c)
@@ -45,7 +52,18 @@ RadarConfig LiveData::withLocal(RadarConfig c, const LocalProcessing &l)
 void LiveData::setLocalProcessing(const std::optional<LocalProcessing> &local)
 {
     m_local = local;
+    // Applied to each configuration before its processor is made; one that does not validate
+    // with the frames' configuration (per ramp on a capture too short) is not used.
+    if (local)
+        m_pipeline.setAdjust([l = *local](const RadarConfig &c) { return withLocal(c, l); });
+    else
+        m_pipeline.setAdjust({});
     m_haveProcessor = false; // the next frame rebuilds the processor with it
+}
+
+void LiveData::setRangeCalibration(const std::optional<RangeCalibration> &calibration)
+{
+    m_pipeline.setRangeCalibration(calibration);
 }
 
 void LiveData::pushFrames(const std::vector<Frame> &frames)
@@ -72,69 +90,50 @@ void LiveData::countSeq(std::uint64_t seq)
     m_lastSeq = seq;
 }
 
-bool LiveData::selectConfiguration(std::uint32_t configId, std::size_t samples)
+std::optional<std::uint32_t> LiveData::resolveConfiguration(const Frame &frame) const
 {
-    if (m_haveProcessor && configId == m_configId)
-        return true;
-    auto it = m_known.find(configId);
+    if (m_known.count(frame.configId))
+        return m_pipeline.has(frame.configId) ? std::optional(frame.configId) : std::nullopt;
     // A frame may overtake its configuration; the newest one given is the best guess then, as
     // long as the frame fits it.
-    if (it == m_known.end() && m_latestGiven) {
+    if (m_latestGiven && m_pipeline.has(*m_latestGiven)) {
         auto latest = m_known.find(*m_latestGiven);
-        if (latest != m_known.end() && static_cast<std::size_t>(latest->second.config.adc.samples) == samples)
-            it = latest;
+        if (latest != m_known.end() && static_cast<std::size_t>(latest->second.config.adc.samples) == frame.count())
+            return *m_latestGiven;
     }
-    if (it == m_known.end() || !validate(it->second.config).empty())
-        return false;
-    m_config = it->second.config;
-    if (m_local) {
-        // Per-ramp processing may not fit every configuration: then the frames' own settings.
-        const RadarConfig local = withLocal(m_config, *m_local);
-        if (validate(local).empty())
-            m_config = local;
-    }
-    m_derived = it->second.derived;
+    return std::nullopt;
+}
+
+void LiveData::selectConfiguration(std::uint32_t configId)
+{
+    if (m_haveProcessor && configId == m_configId)
+        return;
+    m_config = *m_pipeline.processingConfig(configId);
+    m_derived = m_known.at(configId).derived;
     m_configId = configId;
-    m_processor = std::make_unique<IfProcessor>(m_config);
-    m_detector = std::make_unique<Detector>(*m_processor);
     m_haveProcessor = true;
     m_traces.reset();
     ++m_configRevision;
     emit configurationChanged();
-    return true;
 }
 
 void LiveData::process(const Frame &frame)
 {
-    const std::size_t count = frame.count();
-    if (!selectConfiguration(frame.configId, count)) {
+    const std::optional<std::uint32_t> configId = resolveConfiguration(frame);
+    if (!configId) {
         ++m_skipped;
         return;
     }
-    if (frame.kind == FrameKind::If) {
-        const Spectrum &s = m_processor->process(frame.ifCodes);
-        m_spectrumDb.assign(s.db.begin(), s.db.end());
-        m_targets = m_detector->detect(s);
-        m_binM = s.binM;
-        m_firstBandBin = s.firstBandBin;
-        m_lastBandBin = s.lastBandBin;
-    } else {
-        // A server-side spectrum (replays of spectrum recordings): shown, not detected again.
-        m_spectrumDb = frame.spectrumDb;
-        m_targets.clear();
-        m_binM = m_derived.binM;
-        m_firstBandBin = m_derived.binOfRange(m_derived.rangeMinM);
-        m_lastBandBin = m_derived.binOfRange(m_derived.rangeMaxM);
-    }
-    m_newest.seq = frame.seq;
-    m_newest.tNs = frame.tNs;
-    m_newest.kind = frame.kind;
-    m_newest.configId = frame.configId;
-    m_newest.sweeperDeg = frame.sweeperDeg;
-    m_newest.panDeg = frame.panDeg;
-    m_newest.tiltDeg = frame.tiltDeg;
-    m_newest.pose = frame.pose;
-    m_newest.ifCodes = frame.ifCodes;
+    selectConfiguration(*configId);
+    SpectrumPipeline::Result r;
+    m_pipeline.process(frame, *configId, r);
+    m_spectrumDb.assign(r.db->begin(), r.db->end());
+    // A server-side spectrum (replays of spectrum recordings) is shown, not detected again.
+    m_targets = m_pipeline.detect(r);
+    m_binM = r.binM;
+    m_firstBandBin = r.firstBandBin;
+    m_lastBandBin = r.lastBandBin;
+    m_newest = frame; // assignment reuses the buffers: no allocation per frame once sized
     const double t = seconds(frame.tNs);
     m_traces.add(m_spectrumDb, t);
     if (!m_waterfallPaused)

@@ -1,6 +1,7 @@
 #pragma once
-// The newest data for the plots. Every incoming IF frame is processed with the core's
-// IfProcessor and Detector for the configuration it was taken with, feeds the averaging/hold
+// The newest data for the plots. Every incoming IF frame goes through core's SpectrumPipeline
+// (IfProcessor and Detector per config_id, for the configuration it was taken with; targets'
+// ranges through the user's range calibration when one is set), feeds the averaging/hold
 // traces and the waterfall; the plots read the results on their own repaint timer, so the
 // display rate never depends on the data rate.
 
@@ -8,8 +9,8 @@
 #include "tracestatistics.h"
 #include "waterfallbuffer.h"
 
-#include "detector.h"
-#include "ifprocessor.h"
+#include "rangecalibration.h"
+#include "spectrumpipeline.h"
 #include "target.h"
 
 #include <QObject>
@@ -44,6 +45,11 @@ public:
     void setLocalProcessing(const std::optional<LocalProcessing> &local);
     static LocalProcessing localPart(const RadarConfig &config);
     static RadarConfig withLocal(RadarConfig config, const LocalProcessing &local);
+
+    // The user's range calibration for the targets' ranges (spectra stay on the radar's
+    // axis); nullopt = the radar's own ranges.
+    void setRangeCalibration(const std::optional<RangeCalibration> &calibration);
+    const std::optional<RangeCalibration> &rangeCalibration() const { return m_pipeline.rangeCalibration(); }
 
     // Starts the counters afresh (a new connection).
     void resetCounters();
@@ -84,15 +90,15 @@ private:
         RadarConfig config;
         DerivedParams derived;
     };
-    bool selectConfiguration(std::uint32_t configId, std::size_t samples);
+    std::optional<std::uint32_t> resolveConfiguration(const Frame &frame) const;
+    void selectConfiguration(std::uint32_t configId);
     void process(const Frame &frame);
     void countSeq(std::uint64_t seq);
 
     std::map<std::uint32_t, Entry> m_known;
     std::optional<std::uint32_t> m_latestGiven;
     std::optional<LocalProcessing> m_local;
-    std::unique_ptr<IfProcessor> m_processor;
-    std::unique_ptr<Detector> m_detector;
+    SpectrumPipeline m_pipeline;
     RadarConfig m_config;
     DerivedParams m_derived;
     std::uint32_t m_configId = 0;

@@ -145,9 +145,11 @@ void ProfilePlot::updateDetections()
     m_shownDetections = 0;
     for (std::size_t i = 0; i < targets.size(); ++i) {
         const double y = toScale(targets[i].levelDb, m_display.scale);
-        points.push_back(QCPGraphData(targets[i].rangeM, y));
+        // On the spectrum's (raw) axis, labelled with the range, calibrated when one is applied.
+        const double x = targets[i].bin * m_data->binM();
+        points.push_back(QCPGraphData(x, y));
         if (i < m_labels.size()) {
-            m_labels[i]->position->setCoords(targets[i].rangeM, y);
+            m_labels[i]->position->setCoords(x, y);
             m_labels[i]->setText(tr("%1 m").arg(targets[i].rangeM, 0, 'f', 3));
             m_labels[i]->setVisible(true);
         }

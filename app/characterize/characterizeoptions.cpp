@@ -34,6 +34,7 @@ const OptionSpec kOptions[] = {
     {"--pan", "beam", true},         {"--tilt", "beam", true},     {"--per-node", "beam", true},
     {"--target-distance", "range", true}, {"--from", "range", true}, {"--to", "range", true},
     {"--step", "range", true},       {"--per-step", "range", true}, {"--detector", "range", true},
+    {"--save-calibration", "range,analyse", true},
     {"--samples", "materials", true}, {"--per-sample", "materials", true},
     {"--material", "visibility", true}, {"--angles", "visibility", true},
     {"--distance", "visibility", true}, {"--per-angle", "visibility", true},
@@ -55,6 +56,8 @@ bool appliesTo(const OptionSpec &o, const std::string &procedure)
         return true;
     if (p == "*")
         return procedure != "analyse";
+    if (p == "range,analyse")
+        return procedure == "range" || procedure == "analyse";
     return p == procedure;
 }
 
@@ -128,6 +131,7 @@ std::string applyValue(const std::string &name, const std::string &v, Characteri
     if (name == "--token-file") { o.tokenFile = v; return {}; }
     if (name == "--out") { o.out = v; return {}; }
     if (name == "--pdf") { o.pdf = v; return {}; }
+    if (name == "--save-calibration") { o.saveCalibration = v; return {}; }
     if (name == "--csv") { o.csv = v; return {}; }
     if (name == "--recording") { o.recording = v; return {}; }
     if (name == "--config") { o.configPath = v; return {}; }
@@ -219,6 +223,7 @@ const char *usageText()
            "           [--token-file F] [--pdf REPORT.pdf] [--csv REPORT.csv] [--recording FILE]\n"
            "           [--config CONFIG.json] [--auto] [procedure options]\n"
            "       radar-characterize analyse --recording FILE --out REPORT.json [--csv REPORT.csv] [--pdf REPORT.pdf]\n"
+           "           [--save-calibration CAL.json]\n"
            "Runs a characterization procedure against a radar server, records every frame it uses\n"
            "(FILE, default REPORT.radrec beside the report) and writes the report (docs/cli.md).\n"
            "  --auto                 do the hand steps with the simulator (SIMulation:SAMPle/SENSor);\n"
@@ -228,6 +233,8 @@ const char *usageText()
            "            number scans a cross-section)  --per-node N [10]\n"
            "range:      --target-distance M (required)  --from M [0.5]  --to M [6]  --step M [0.01]\n"
            "            --per-step N [10]  --detector max|threshold|cfar [max]\n"
+           "            --save-calibration CAL.json  the fit (measured = scale * true + offset) as the\n"
+           "            range calibration the workbench and radar-map --range-calibration apply\n"
            "materials:  --samples NAME[,NAME...] (required)  --per-sample N [10]\n"
            "visibility: --material NAME (required)  --angles FROM:TO:STEP [-50:50:1]  --distance M [2]\n"
            "            --per-angle N [10]\n"

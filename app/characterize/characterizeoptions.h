@@ -14,6 +14,7 @@ struct CharacterizeOptions {
     std::string procedure;    // beam, range, materials, visibility or analyse
     std::string connect, tokenFile;
     std::string out, pdf, csv;
+    std::string saveCalibration; // range (and analyse of a range run): the fit as a calibration file
     std::string recording;    // empty: next to the report (chosen when the run starts)
     std::string configPath, configText;  // --config FILE and its JSON text
     bool autoSteps = false;

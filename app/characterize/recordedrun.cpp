@@ -2,7 +2,7 @@
 
 #include "configjson.h"
 #include "recordingreader.h"
-#include "spectrummaker.h"
+#include "spectrumpipeline.h"
 
 #include <filesystem>
 
@@ -51,14 +51,14 @@ bool loadRecordedRun(const std::string &recordingPath, characterization::AnyRun 
         error = errors.front().message;
         return false;
     }
-    SpectrumMaker spectra;
+    SpectrumPipeline spectra; // the live run's path: the same spectra, bit for bit
     std::string frameError;
     const characterization::FrameLookup lookup = [&](std::uint64_t seq, Frame &out) {
         Frame f;
         if (!reader.readFrameBySeq(seq, f, frameError))
             return false;
         const recording::ConfigRecord *c = reader.config(f.configId);
-        return c && spectra.toSpectrum(f, c->json, out, frameError);
+        return c && spectra.toSpectrumFrame(f, c->json, out, frameError);
     };
     if (characterization::rebuildRun(texts, context, lookup, run, error))
         return true;

@@ -1,7 +1,7 @@
 #pragma once
 // `radar-characterize analyse`: a run rebuilt from its recording alone, through the step
 // annotations (core/characterization/stepannotation.h), the recorded IF frames and their
-// recorded configurations, turned into spectra the way the live run did (SpectrumMaker).
+// recorded configurations, turned into spectra the way the live run did (core's SpectrumPipeline).
 
 #include "stepannotation.h"
 

@@ -1,5 +1,7 @@
 #include "reportfiles.h"
 
+#include "rangecalibration.h"
+
 #ifdef RADAR_CHARACTERIZE_PDF
 #include "pdfreport.h"
 #endif
@@ -70,6 +72,16 @@ bool writeReportFiles(const CharacterizeOptions &o, const nlohmann::json &report
         }
     }
 #endif
+    // Last: a run without a usable fit still leaves its whole report.
+    if (!o.saveCalibration.empty()) {
+        RangeCalibration calibration;
+        if (!rangeCalibrationFromReport(report, utcTimestampNow(), calibration, error)) {
+            error = "--save-calibration " + o.saveCalibration + ": " + error;
+            return false;
+        }
+        if (!saveRangeCalibration(o.saveCalibration, calibration, error))
+            return false;
+    }
     return true;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The report's files: --out (JSON), --csv (the raw per-step values) and --pdf. Each is written
-// under a temporary name and renamed when complete, so a failure never leaves half a report.
+// The report's files: --out (JSON), --csv (the raw per-step values), --pdf and
+// --save-calibration (a range run's fit as core's RangeCalibration file). Each is written under a
+// temporary name and renamed when complete, so a failure never leaves half a report.
 
 #include "characterizeoptions.h"
 

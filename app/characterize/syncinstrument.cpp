@@ -62,7 +62,7 @@ void SyncInstrument::collect(const Request &request, Reply &reply)
         Frame spectrum;
         if (!m_recorder.write(f, m_devices, error))
             return failure("recording stopped: " + error, false, reply);
-        if (!m_spectra.toSpectrum(f, m_recorder.configJson(f.configId), spectrum, error))
+        if (!m_spectra.toSpectrumFrame(f, m_recorder.configJson(f.configId), spectrum, error))
             return failure(error, false, reply);
         reply.frames.push_back(std::move(spectrum));
     }

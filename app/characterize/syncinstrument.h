@@ -8,7 +8,7 @@
 #include "handprompt.h"
 #include "instrument.h"
 #include "runrecorder.h"
-#include "spectrummaker.h"
+#include "spectrumpipeline.h"
 #include "syncdevices.h"
 
 namespace radar::characterize {
@@ -34,7 +34,7 @@ private:
     client::SyncDevices &m_devices;
     RunRecorder &m_recorder;
     HandPrompt &m_hand;
-    SpectrumMaker m_spectra;
+    SpectrumPipeline m_spectra; // as `analyse` makes them from the recording
     client::DevicePresence m_presence;
     bool m_auto = false;
     Reply m_reply;

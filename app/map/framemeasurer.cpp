@@ -1,43 +1,64 @@
 #include "framemeasurer.h"
 
-#include "ifprocessor.h"
-
 #include <cmath>
 
 namespace radar::mapapp {
 
-FrameMeasurer::FrameMeasurer(bool perRamp) : m_perRamp(perRamp) {}
-FrameMeasurer::~FrameMeasurer() = default;
-FrameMeasurer::FrameMeasurer(FrameMeasurer &&) noexcept = default;
-FrameMeasurer &FrameMeasurer::operator=(FrameMeasurer &&) noexcept = default;
+FrameMeasurer::FrameMeasurer(bool perRamp)
+    : m_perRamp(perRamp),
+      m_pipeline([perRamp](RadarConfig c) {
+          c.processing.ramps = perRamp ? RampProcessing::PerRamp : RampProcessing::WholeCapture;
+          return c;
+      })
+{
+}
+
+bool FrameMeasurer::setConfiguration(std::uint32_t configId, const RadarConfig &config, double binM, std::string &error)
+{
+    if (!m_pipeline.addConfig(configId, config, error))
+        return false;
+    if (binM > 0)
+        m_recordedBinM[configId] = binM;
+    else
+        m_recordedBinM.erase(configId);
+    return true;
+}
 
 void FrameMeasurer::setConfiguration(std::uint32_t configId, const RadarConfig &config, double binM)
 {
-    RadarConfig c = config;
-    c.processing.ramps = m_perRamp ? RampProcessing::PerRamp : RampProcessing::WholeCapture;
-    Config entry;
-    entry.processor = std::make_unique<IfProcessor>(c);
-    entry.binM = binM > 0 ? binM : entry.processor->derived().binM;
-    m_configs[configId] = std::move(entry);
+    std::string ignored; // an invalid configuration stays unknown: its frames are UnknownConfig
+    setConfiguration(configId, config, binM, ignored);
 }
 
 FrameMeasurer::Result FrameMeasurer::measure(const Frame &frame, mapping::Measurement &out)
 {
     if (!frame.pose.known())
         return Result::NoPose;
-    auto it = m_configs.find(frame.configId);
-    if (it == m_configs.end())
+    return measureAt(frame,
+                     {frame.pose.x, frame.pose.y, std::isfinite(frame.pose.z) ? frame.pose.z : 0.0,
+                      double(frame.pose.headingDeg) + frame.sweeperDeg + frame.panDeg},
+                     out);
+}
+
+FrameMeasurer::Result FrameMeasurer::measureAt(const Frame &frame, const mapping::SensorPose &pose,
+                                               mapping::Measurement &out)
+{
+    SpectrumPipeline::Result r;
+    if (!m_pipeline.process(frame, r))
         return Result::UnknownConfig;
-    if (frame.kind == FrameKind::If) {
-        const Spectrum &s = it->second.processor->process(frame.ifCodes);
-        out.db = s.db;
-        out.binM = s.binM;
-    } else {
-        out.db = frame.spectrumDb;
-        out.binM = it->second.binM;
+    double binM = r.binM;
+    if (frame.kind == FrameKind::Spectrum) {
+        auto recorded = m_recordedBinM.find(frame.configId);
+        if (recorded != m_recordedBinM.end())
+            binM = recorded->second;
     }
-    out.pose = {frame.pose.x, frame.pose.y, std::isfinite(frame.pose.z) ? frame.pose.z : 0.0,
-                double(frame.pose.headingDeg) + frame.sweeperDeg + frame.panDeg};
+    if (m_calibration) {
+        calibrateProfile(*r.db, binM, *m_calibration, out.db, out.binM);
+    } else {
+        out.db = *r.db;
+        out.binM = binM;
+    }
+    out.pose = pose;
     return Result::Ok;
 }
 

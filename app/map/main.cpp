@@ -79,8 +79,10 @@ int run(const mapapp::MapOptions &o)
     auto mapper = mapping::makeMapper(o.algorithm, params);
     mapapp::InputStats stats;
     std::string error;
-    const bool ok = o.scene.empty() ? mapapp::mapRecording(o.recording, o.perRamp, *mapper, stats, error)
-                                    : mapapp::mapScene(o.scene, o.radarConfig, o.rateHz, o.perRamp, *mapper, stats, error);
+    const RangeCalibration *calibration = o.rangeCalibration ? &*o.rangeCalibration : nullptr;
+    const bool ok = o.scene.empty()
+                        ? mapapp::mapRecording(o.recording, o.perRamp, *mapper, stats, error, calibration)
+                        : mapapp::mapScene(o.scene, o.radarConfig, o.rateHz, o.perRamp, *mapper, stats, error, calibration);
     if (!ok) {
         std::cerr << "radar-map: " << error << "\n";
         return 1;

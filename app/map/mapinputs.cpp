@@ -4,7 +4,6 @@
 
 #include "configjson.h"
 #include "derivedparams.h"
-#include "ifprocessor.h"
 #include "jsonparse.h"
 #include "radarconfig.h"
 #include "recordingreader.h"
@@ -15,8 +14,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <map>
-#include <memory>
 #include <sstream>
 
 namespace radar::mapapp {
@@ -49,7 +46,8 @@ bool loadRadarConfig(const std::string &path, RadarConfig &out, std::string &err
 
 } // namespace
 
-bool mapScene(const std::string &path, const std::string &radarConfigPath, double rateHz, bool perRamp, mapping::Mapper &mapper, InputStats &stats, std::string &error)
+bool mapScene(const std::string &path, const std::string &radarConfigPath, double rateHz, bool perRamp, mapping::Mapper &mapper, InputStats &stats, std::string &error,
+              const RangeCalibration *calibration)
 {
     sim::Scene scene;
     if (!sim::loadSceneFile(path, scene, error))
@@ -64,7 +62,13 @@ bool mapScene(const std::string &path, const std::string &radarConfigPath, doubl
         return false;
     config.processing.ramps = perRamp ? RampProcessing::PerRamp : RampProcessing::WholeCapture;
     const DerivedParams derived = derive(config);
-    IfProcessor processor(config);
+    FrameMeasurer measurer(perRamp);
+    if (!measurer.setConfiguration(0, config, 0, error)) {
+        error = (radarConfigPath.empty() ? std::string("the default configuration") : radarConfigPath) + ": " + error;
+        return false;
+    }
+    if (calibration)
+        measurer.setRangeCalibration(*calibration);
     sim::SensorState base;
     base.x = scene.sensor.position[0];
     base.y = scene.sensor.position[1];
@@ -72,17 +76,14 @@ bool mapScene(const std::string &path, const std::string &radarConfigPath, doubl
     base.headingDeg = scene.sensor.headingDeg;
     const double period = rateHz > 0 ? 1.0 / rateHz : derived.framePeriodS;
     const double duration = simulator.trajectoryDuration();
-    std::vector<std::int16_t> codes;
+    Frame frame; // kind If, config_id 0
     mapping::Measurement m;
     const auto frames = static_cast<std::uint64_t>(std::floor(duration / period + 1e-9)) + 1;
     for (std::uint64_t i = 0; i < frames; ++i) {
         const double t = i * period;
         const sim::SensorState s = simulator.trajectoryState(t, base);
-        simulator.acquire(config, derived, t, s, codes);
-        const Spectrum &spectrum = processor.process(codes);
-        m.pose = {s.x, s.y, s.z, s.headingDeg + s.sweeperDeg + s.panDeg};
-        m.db = spectrum.db;
-        m.binM = spectrum.binM;
+        simulator.acquire(config, derived, t, s, frame.ifCodes);
+        measurer.measureAt(frame, {s.x, s.y, s.z, s.headingDeg + s.sweeperDeg + s.panDeg}, m);
         ++stats.frames;
         if (!mapper.integrate(m, error)) {
             error = "simulated frame at " + std::to_string(t) + " s: " + error;
@@ -117,18 +118,24 @@ bool prepareConfig(const recording::ConfigRecord &rec, FrameMeasurer &measurer, 
     double binM = 0;
     if (derivedJson.is_object() && derivedJson.contains("bin_m") && derivedJson["bin_m"].is_number())
         binM = derivedJson["bin_m"].get<double>();
-    measurer.setConfiguration(rec.configId, config, binM);
+    if (!measurer.setConfiguration(rec.configId, config, binM, why)) {
+        error = "configuration " + std::to_string(rec.configId) + " is not usable: " + why;
+        return false;
+    }
     return true;
 }
 
 } // namespace
 
-bool mapRecording(const std::string &path, bool perRamp, mapping::Mapper &mapper, InputStats &stats, std::string &error)
+bool mapRecording(const std::string &path, bool perRamp, mapping::Mapper &mapper, InputStats &stats, std::string &error,
+                  const RangeCalibration *calibration)
 {
     recording::RecordingReader reader;
     if (!reader.open(path, error))
         return false;
     FrameMeasurer measurer(perRamp);
+    if (calibration)
+        measurer.setRangeCalibration(*calibration);
     recording::FrameCursor cursor = reader.cursor();
     Frame frame;
     mapping::Measurement m;
@@ -150,9 +157,8 @@ bool mapRecording(const std::string &path, bool perRamp, mapping::Mapper &mapper
                 return false;
             }
         }
-        measurer.measure(frame, m);
         std::string why;
-        if (!mapper.integrate(m, why))
+        if (measurer.measure(frame, m) != FrameMeasurer::Result::Ok || !mapper.integrate(m, why))
             ++stats.skipped; // a damaged frame costs only itself
     }
     if (!error.empty()) {

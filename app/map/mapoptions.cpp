@@ -33,6 +33,8 @@ std::string mapUsage()
 "  --radar-config FILE.json  radar configuration (CONFigure:ALL? keys) of the simulated drive\n"
            "  --rate HZ            scene frames per second (default: the module's frame rate)\n"
            "  --ramps ramp|whole   IF processing: per ramp, averaged (default), or the whole capture\n"
+           "  --range-calibration FILE.json  the sensor's range calibration (radar-characterize range\n"
+           "                       --save-calibration): echoes placed at (measured - offset) / scale\n"
            "  --evaluate           (--scene) print the map's precision and recall against the scene's walls\n"
            "  --normals            draw the estimated normals of occupied cells in the PNG\n"
            "  --scale N            PNG pixels per cell edge (default 1)\n"
@@ -108,6 +110,14 @@ std::optional<MapOptions> parseMapOptions(const std::vector<std::string> &args, 
                 return std::nullopt;
             }
             o.perRamp = v == "ramp";
+        } else if (a == "--range-calibration") {
+            if (!value(i, v)) return std::nullopt;
+            RangeCalibration c;
+            if (!loadRangeCalibration(v, c, error)) {
+                error = "--range-calibration: " + error;
+                return std::nullopt;
+            }
+            o.rangeCalibration = c;
         } else if (a == "--evaluate") {
             o.evaluate = true;
         } else if (a == "--normals") {

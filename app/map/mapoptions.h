@@ -3,6 +3,7 @@
 
 #include "mapper.h"
 #include "mappingparams.h"
+#include "rangecalibration.h"
 
 #include <optional>
 #include <string>
@@ -20,6 +21,9 @@ struct MapOptions {
     // --ramps: how IF frames are processed. Per ramp (default) gives the smooth range profile
     // the interpretation needs; a whole 3-ramp capture has its energy on every third bin only.
     bool perRamp = true;
+    // --range-calibration FILE: the sensor's range calibration (radar-characterize range
+    // --save-calibration), applied to every profile so that echoes land at their true range.
+    std::optional<RangeCalibration> rangeCalibration;
     double rateHz = 0;          // --rate: scene frames per second; 0 = the module's frame rate
     bool evaluate = false;      // --evaluate: scene mode, print precision and recall
     bool normals = false;       // --normals: draw estimated normals in the PNG

@@ -6,6 +6,7 @@
 // suite stays quick; the defaults are timed by hand (docs/cli.md).
 #include "programrunner.h"
 
+#include "rangecalibration.h"
 #include "recordingreader.h"
 
 #include <gtest/gtest.h>
@@ -76,6 +77,43 @@ protected:
         EXPECT_TRUE(r["config"].is_object());
         EXPECT_TRUE(r["config"].contains("config_id"));
         EXPECT_EQ(r["recording"], fs::weakly_canonical(path("report.radrec")).string());
+    }
+
+    // --save-calibration wrote the report's fit as a RangeCalibration that loads back, applies
+    // the fit's inverse, and `analyse --save-calibration` on the recording writes the same fit.
+    void expectCalibrationSaved(const nlohmann::json &r)
+    {
+        radar::RangeCalibration c;
+        std::string error;
+        ASSERT_TRUE(radar::loadRangeCalibration(path("cal.json"), c, error)) << error;
+        EXPECT_DOUBLE_EQ(c.scale, r["fit"]["scale"].get<double>());
+        EXPECT_DOUBLE_EQ(c.offsetM, r["fit"]["offset_m"].get<double>());
+        EXPECT_DOUBLE_EQ(c.scaleStd, r["fit"]["scale_std"].get<double>());
+        EXPECT_DOUBLE_EQ(c.offsetStdM, r["fit"]["offset_std_m"].get<double>());
+        EXPECT_EQ(c.points, r["fit"]["n"].get<int>());
+        EXPECT_EQ(c.server, r["server"].get<std::string>());
+        EXPECT_EQ(c.config, r["config"]);
+        EXPECT_EQ(c.date.size(), 20u) << c.date; // 2026-12-15T10:02:11Z
+        // Least squares leaves no mean residual: the calibrated estimates are unbiased.
+        double sum = 0;
+        int n = 0;
+        for (const auto &step : r["steps"]) {
+            if (step["true_m"].get<double>() <= r["min_valid_m"].get<double>())
+                continue;
+            for (const auto &m : step["refined_m"]) {
+                sum += c.apply(m.get<double>()) - step["true_m"].get<double>();
+                ++n;
+            }
+        }
+        ASSERT_GT(n, 0);
+        EXPECT_NEAR(sum / n, 0.0, 1e-9);
+        auto again = runProgram("radar-characterize", {"analyse", "--recording", path("report.radrec"), "--out",
+                                                       path("again2.json"), "--save-calibration", path("cal2.json")});
+        ASSERT_EQ(again.status, 0) << again.err;
+        radar::RangeCalibration c2;
+        ASSERT_TRUE(radar::loadRangeCalibration(path("cal2.json"), c2, error)) << error;
+        EXPECT_EQ(c2.scale, c.scale);
+        EXPECT_EQ(c2.offsetM, c.offsetM);
     }
 
     fs::path m_dir;
@@ -151,7 +189,7 @@ TEST_F(Characterize, RangeRefinedEstimatesStayWithinTwoCentimetres)
 {
     ASSERT_TRUE(startServer("range-rail.json")); // reflector 6 m ahead of the sensor's start
     auto g = run("range", {"--auto", "--target-distance", "6", "--from", "1", "--to", "5.5", "--step", "0.25",
-                           "--per-step", "3"});
+                           "--per-step", "3", "--save-calibration", path("cal.json")});
     ASSERT_EQ(g.status, 0) << g.err;
     auto r = report();
     expectCommonKeys(r, "range");
@@ -161,6 +199,7 @@ TEST_F(Characterize, RangeRefinedEstimatesStayWithinTwoCentimetres)
     EXPECT_LT(std::abs(r["refined_error"]["mean_m"].get<double>()), 0.05) << r["refined_error"].dump();
     EXPECT_NEAR(r["fit"]["scale"].get<double>(), 1.0, 0.02);
     expectAnalyseReproduces();
+    expectCalibrationSaved(r);
 }
 
 TEST_F(Characterize, MaterialsRecoverTheTableWithinHalfADecibel)

@@ -55,6 +55,8 @@ TEST(CharacterizeUsage, BadUsageExits2WithOneSentenceNamingTheOption)
         {with({"range", "--target-distance", "-1"}), "--target-distance"},
         {with({"range", "--target-distance", "3", "--detector", "best"}), "--detector"},
         {with({"range", "--target-distance", "3", "--per-step", "0"}), "--per-step"},
+        {with({"range", "--target-distance", "3", "--save-calibration"}), "--save-calibration needs a value"},
+        {with({"beam", "--save-calibration", "cal.json"}), "--save-calibration is not an option of beam"},
         {with({"materials", "--samples", "glass,,brick"}), "--samples"},
         {with({"materials", "--samples", "air"}), "--samples"},
         {with({"materials", "--samples", "glass,glass"}), "--samples"},

@@ -194,3 +194,33 @@ TEST(RangeCalibration, SummaryNamesBothTermsInTheCLocale)
     EXPECT_NE(s.find("scale 1.02000"), std::string::npos) << s;
     EXPECT_NE(s.find("offset 0.0500"), std::string::npos) << s;
 }
+
+TEST(RangeCalibration, FromARangeReportOnlyWithAUsableFit)
+{
+    nlohmann::json report = {{"procedure", "range"}, {"server", "IGEP,sim"}, {"config", {{"adc", {{"samples", 288}}}}},
+                             {"fit", {{"scale", 1.003}, {"offset_m", -0.012}, {"scale_std", 0.0002}, {"offset_std_m", 0.001}, {"n", 420}}}};
+    RangeCalibration c;
+    std::string error;
+    ASSERT_TRUE(rangeCalibrationFromReport(report, "2026-12-15T10:00:00Z", c, error)) << error;
+    EXPECT_DOUBLE_EQ(c.scale, 1.003);
+    EXPECT_DOUBLE_EQ(c.offsetM, -0.012);
+    EXPECT_DOUBLE_EQ(c.scaleStd, 0.0002);
+    EXPECT_DOUBLE_EQ(c.offsetStdM, 0.001);
+    EXPECT_EQ(c.points, 420);
+    EXPECT_EQ(c.server, "IGEP,sim");
+    EXPECT_EQ(c.date, "2026-12-15T10:00:00Z");
+    EXPECT_EQ(c.config, report["config"]);
+    nlohmann::json noFit = report;
+    noFit["fit"] = nullptr;
+    EXPECT_FALSE(rangeCalibrationFromReport(noFit, "d", c, error));
+    EXPECT_NE(error.find("no calibration fit"), std::string::npos) << error;
+    nlohmann::json beam = report;
+    beam["procedure"] = "beam";
+    EXPECT_FALSE(rangeCalibrationFromReport(beam, "d", c, error));
+    EXPECT_NE(error.find("\"beam\""), std::string::npos) << error;
+    nlohmann::json wild = report;
+    wild["fit"]["scale"] = 7.0;
+    EXPECT_FALSE(rangeCalibrationFromReport(wild, "d", c, error));
+    EXPECT_NE(error.find("\"scale\""), std::string::npos) << error;
+    EXPECT_DOUBLE_EQ(c.scale, 1.003) << "a refused report changes nothing";
+}

@@ -10,7 +10,8 @@ radar_add_test_suite(mapping_tests
     radarmap_test.cpp
     update_test.cpp
     focused_test.cpp
-  LIBS radar_mapping radar_sim radar_recording ZLIB::ZLIB Threads::Threads)
+    framemeasurer_test.cpp
+  LIBS radar_mapinputs radar_mapping radar_sim radar_recording ZLIB::ZLIB Threads::Threads)
 if(TARGET radar-map)
   add_dependencies(mapping_tests radar-map)
 endif()

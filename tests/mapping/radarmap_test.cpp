@@ -265,3 +265,33 @@ TEST(RadarMap, SpectrumRecordingMapsWithTheRecordedBinSize)
     EXPECT_LT(differ, a.size() / 200);
     std::filesystem::remove(path);
 }
+
+TEST(RadarMap, RangeCalibrationOptionReadsTheFileAndMovesTheEchoes)
+{
+    const std::string dir = std::string(RADAR_BINARY_DIR);
+    const std::string scene = std::string(RADAR_SOURCE_DIR) + "/resources/scenes/entrance-hall.json";
+    auto write = [&](const std::string &name, const std::string &text) {
+        std::ofstream(dir + "/" + name) << text;
+        return dir + "/" + name;
+    };
+    auto calibration = [](double scale, double offset) {
+        return R"({"format": "radar-range-calibration", "version": 1, "scale": )" + std::to_string(scale) +
+               R"(, "scale_std": 0, "offset_m": )" + std::to_string(offset) +
+               R"(, "offset_std_m": 0, "points": 10, "date": "2026-12-15T10:00:00Z", "server": "test", "config": {}})";
+    };
+    const std::string common = " --resolution 0.1 --rate 5 --algorithm logodds";
+    // A file that does not read is bad usage, before anything is mapped.
+    EXPECT_EQ(run("--scene " + scene + " --out " + dir + "/x --range-calibration " + write("cal-bad.json", "{}")).status, 2);
+    EXPECT_EQ(run("--scene " + scene + " --out " + dir + "/x --range-calibration /nonexistent/cal.json").status, 2);
+    EXPECT_EQ(run("--scene " + scene + " --out " + dir + "/x --range-calibration " +
+                  write("cal-wild.json", calibration(3.0, 0))).status, 2);
+    // The identity changes nothing; a real calibration moves the walls.
+    ASSERT_EQ(run("--scene " + scene + " --out " + dir + "/radar-map-cal0" + common).status, 0);
+    ASSERT_EQ(run("--scene " + scene + " --out " + dir + "/radar-map-cal1" + common + " --range-calibration " +
+                  write("cal-identity.json", calibration(1.0, 0.0))).status, 0);
+    ASSERT_EQ(run("--scene " + scene + " --out " + dir + "/radar-map-cal2" + common + " --range-calibration " +
+                  write("cal-real.json", calibration(1.02, 0.05))).status, 0);
+    const std::string plain = slurp(dir + "/radar-map-cal0.pgm");
+    EXPECT_EQ(slurp(dir + "/radar-map-cal1.pgm"), plain);
+    EXPECT_NE(slurp(dir + "/radar-map-cal2.pgm"), plain);
+}

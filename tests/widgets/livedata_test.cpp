@@ -100,3 +100,54 @@ TEST(LiveData, LocalProcessingOverridesWhatTheServerCannotHold)
     data.pushFrames({test::toneFrame(config, 4.0, 4, 1)});
     EXPECT_EQ(data.config(), config);
 }
+
+TEST(LiveData, RangeCalibrationMovesTheTargetsRangesNotTheSpectrum)
+{
+    // The same frame each time (its noise is seeded by seq): only the calibration differs.
+    LiveData data;
+    RadarConfig config;
+    config.processing.padding = 4;
+    const DerivedParams d = derive(config);
+    data.setConfiguration(config, 1, d);
+    data.pushFrames({test::toneFrame(config, 5.0, 1, 1)});
+    ASSERT_FALSE(data.targets().empty());
+    const Target raw = data.targets().front();
+    const std::vector<float> rawSpectrum = data.spectrumDb();
+    RangeCalibration c;
+    c.scale = 1.02;
+    c.offsetM = 0.05;
+    data.setRangeCalibration(c);
+    ASSERT_TRUE(data.rangeCalibration());
+    data.pushFrames({test::toneFrame(config, 5.0, 1, 1)});
+    ASSERT_FALSE(data.targets().empty());
+    EXPECT_NEAR(data.targets().front().rangeM, (raw.rangeM - 0.05) / 1.02, 1e-9);
+    EXPECT_DOUBLE_EQ(data.targets().front().bin, raw.bin) << "the bin stays the radar's";
+    EXPECT_EQ(data.spectrumDb(), rawSpectrum) << "the spectrum stays on the radar's axis";
+    EXPECT_DOUBLE_EQ(data.binM(), d.binM);
+    // Local processing made again keeps the calibration; clearing it gives the raw range back.
+    data.setLocalProcessing(LiveData::localPart(config));
+    data.pushFrames({test::toneFrame(config, 5.0, 1, 1)});
+    EXPECT_NEAR(data.targets().front().rangeM, (raw.rangeM - 0.05) / 1.02, 1e-9);
+    data.setRangeCalibration(std::nullopt);
+    data.pushFrames({test::toneFrame(config, 5.0, 1, 1)});
+    EXPECT_DOUBLE_EQ(data.targets().front().rangeM, raw.rangeM);
+}
+
+TEST(LiveData, TheSameConfigurationGivenAgainKeepsItsTraces)
+{
+    LiveData data;
+    RadarConfig config;
+    data.setConfiguration(config, 1, derive(config));
+    data.pushFrames({test::toneFrame(config, 4.0, 1, 1), test::toneFrame(config, 4.0, 2, 1)});
+    data.setConfiguration(config, 1, derive(config)); // a poll of CONF:ALL? answering the same
+    data.pushFrames({test::toneFrame(config, 4.0, 3, 1)});
+    EXPECT_EQ(data.traces().frames(), 3);
+    EXPECT_EQ(data.configRevision(), 1u);
+    // Another configuration under the same id (the server reused it) is taken up.
+    RadarConfig padded = config;
+    padded.processing.padding = 2;
+    data.setConfiguration(padded, 1, derive(padded));
+    data.pushFrames({test::toneFrame(padded, 4.0, 4, 1)});
+    EXPECT_EQ(data.configRevision(), 2u);
+    EXPECT_EQ(data.spectrumDb().size(), static_cast<std::size_t>(derive(padded).binCount));
+}
