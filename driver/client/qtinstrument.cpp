@@ -232,7 +232,7 @@ void QtInstrument::processCollected()
         if (m_sink && !m_sink->write(f, texts.json, texts.derived, error))
             return done(Reply::Status::Failed, tr("recording stopped: %1").arg(QString::fromStdString(error)));
         Frame spectrum;
-        if (!toSpectrum(f, spectrum, error))
+        if (!m_spectra.toSpectrumFrame(f, texts.json, spectrum, error))
             return done(Reply::Status::Failed, QString::fromStdString(error));
         frames.push_back(std::move(spectrum));
     }
@@ -241,27 +241,6 @@ void QtInstrument::processCollected()
         emit spectrumCollected(frames.back());
     m_reply.frames = std::move(frames);
     done(Reply::Status::Done);
-}
-
-bool QtInstrument::toSpectrum(const Frame &ifFrame, Frame &out, std::string &error)
-{
-    auto it = m_processors.find(ifFrame.configId);
-    if (it == m_processors.end()) {
-        RadarConfig config;
-        const auto errors = fromJsonText(m_configs[ifFrame.configId].json, RadarConfig{}, config,
-                                         "configuration " + std::to_string(ifFrame.configId));
-        if (!errors.empty()) {
-            error = errors.front().message;
-            return false;
-        }
-        it = m_processors.emplace(ifFrame.configId, std::make_unique<IfProcessor>(config)).first;
-    }
-    const Spectrum &s = it->second->process(ifFrame.ifCodes);
-    out = ifFrame;
-    out.kind = FrameKind::Spectrum;
-    out.ifCodes.clear();
-    out.spectrumDb = s.db;
-    return true;
 }
 
 } // namespace radar::client

@@ -3,14 +3,14 @@
 // client's device API, for the wizards: begin() sends the commands and returns at once, poll()
 // says Pending until the answers or frames are in, and replyReady() tells the host to call the
 // procedure's step() again. Collected IF frames are handed to a sink (the run's recording) and
-// processed into the core's spectra with an IfProcessor per config_id, the same way
-// `radar-characterize analyse` reads them back from the recording. Hand steps are answered by
+// processed into the core's spectra by core's SpectrumPipeline (one IfProcessor per config_id),
+// the same way `radar-characterize analyse` reads them back from the recording. Hand steps are answered by
 // the host's UI through answerHandStep().
 
 #include "instrument.h"
 #include "radardevices.h"
 
-#include "ifprocessor.h"
+#include "spectrumpipeline.h"
 
 #include <QObject>
 #include <QPointer>
@@ -73,7 +73,6 @@ private:
     void probePose();
     void collect(int count);
     void processCollected();
-    bool toSpectrum(const Frame &ifFrame, Frame &out, std::string &error);
 
     QPointer<RadarDevices> m_devices;
     CollectSink *m_sink = nullptr;
@@ -88,7 +87,7 @@ private:
         std::string json, derived;
     };
     std::map<std::uint32_t, ConfigTexts> m_configs;
-    std::map<std::uint32_t, std::unique_ptr<IfProcessor>> m_processors;
+    SpectrumPipeline m_spectra;
 };
 
 } // namespace radar::client
