@@ -9,10 +9,8 @@ add_executable(radar-characterize
   reportfiles.cpp
   runobserver.cpp
   runrecorder.cpp
-  spectrummaker.cpp
-  stopsignal.cpp
   syncinstrument.cpp)
-target_link_libraries(radar-characterize PRIVATE radar_characterization radar_recording radar_syncclient radar_core
+target_link_libraries(radar-characterize PRIVATE radar_characterization radar_recording radar_syncclient radar_clitools radar_core
   nlohmann_json::nlohmann_json Threads::Threads)
 # --pdf needs Qt Gui (QPdfWriter). Only this program links it, and only where Qt is installed:
 # without it radar-characterize still builds and refuses --pdf with one sentence.

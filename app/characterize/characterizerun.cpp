@@ -9,30 +9,17 @@
 #include "runobserver.h"
 #include "stopsignal.h"
 #include "syncinstrument.h"
+#include "tokenfile.h"
 #include "visibilityprocedure.h"
 
 #include "radar/version.h"
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 
 namespace radar::characterize {
 
 namespace {
-
-bool readToken(const std::string &path, std::string &token, std::string &error)
-{
-    std::ifstream in(path);
-    if (!in || !std::getline(in, token)) {
-        error = "cannot read the token file " + path;
-        return false;
-    }
-    const auto first = token.find_first_not_of(" \t\r");
-    const auto last = token.find_last_not_of(" \t\r");
-    token = first == std::string::npos ? "" : token.substr(first, last - first + 1);
-    return true;
-}
 
 std::string builtinList()
 {
@@ -57,7 +44,7 @@ RunOutcome CharacterizeRun::prepare()
         return failed(error);
     if (!m_o.tokenFile.empty()) {
         std::string token;
-        if (!readToken(m_o.tokenFile, token, error) || !m_devices.authenticate(token, error))
+        if (!cli::readTokenFile(m_o.tokenFile, token, error) || !m_devices.authenticate(token, error))
             return failed(error);
     }
     if (!m_devices.presence(m_presence, error))
@@ -129,14 +116,14 @@ RunOutcome CharacterizeRun::runProcedure()
     procedure->start();
     while (!procedure->finished()) {
         procedure->step();
-        if (!observer.recordError().empty() || stopRequested())
+        if (!observer.recordError().empty() || cli::stopRequested())
             procedure->abort();
     }
     observer.finishLine();
     m_stepsDone = procedure->stepsDone();
     if (!observer.recordError().empty())
         return failed("recording stopped: " + observer.recordError());
-    if (stopRequested())
+    if (cli::stopRequested())
         return failed("interrupted by a signal (SIGINT or SIGTERM) after " + std::to_string(procedure->stepsDone()) + " of " +
                       std::to_string(procedure->stepCount()) + " steps");
     if (procedure->state() != characterization::ProcedureState::Done)

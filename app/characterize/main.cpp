@@ -64,7 +64,7 @@ int main(int argc, char **argv)
         return usageError("--pdf: this radar-characterize was built without PDF export (it needs Qt); use --out and --csv");
     if (o.procedure == "analyse")
         return analyse(o);
-    radar::characterize::startStopSignalThread();
+    radar::cli::startStopSignalThread();
     radar::characterize::CharacterizeRun run(o);
     const auto outcome = run.execute();
     if (outcome.code == 2)
