@@ -5,15 +5,8 @@
 # Runtime dependencies come from what the binaries link (dpkg-shlibdeps); only what no binary
 # links (Qt's platform plugins, adduser for the maintainer scripts) is named by hand.
 
-if(RADAR_BUILD_GUI)
-  set(radarDefaultPackage workbench)
-else()
-  set(radarDefaultPackage server)
-endif()
-set(RADAR_PACKAGE ${radarDefaultPackage} CACHE STRING "Which Debian package cpack makes: workbench or server")
-set_property(CACHE RADAR_PACKAGE PROPERTY STRINGS workbench server)
-set(RADAR_PACKAGE_MAINTAINER "Radar workbench maintainers <maintainers@radar-workbench.invalid>"
-  CACHE STRING "The Maintainer field of the Debian packages")
+# RADAR_PACKAGE (workbench or server) and RADAR_PACKAGE_MAINTAINER are defined in
+# packaging/CMakeLists.txt: they name the doc folder and sign the changelog.
 
 # The package's architecture: the toolchain's (cmake/toolchain-armhf.cmake sets it), else dpkg's.
 if(NOT RADAR_DEBIAN_ARCH)
@@ -44,13 +37,15 @@ if(RADAR_PACKAGE STREQUAL "workbench")
   set(CPACK_COMPONENTS_ALL tools gui)
   set(CPACK_DEBIAN_PACKAGE_SECTION science)
   set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "FMCW radar workbench for the IGEP Radar Lambda")
-  set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "FMCW radar workbench for the IGEP Radar Lambda
- A desktop workbench for FMCW radar experiments: interactive lab tuning with live IF signal,
- range profile and waterfall, guided sensor characterization, and live map viewing during
- drives. Without a radar everything runs on the built-in physical simulator.
- .
- Also contains the radar server lambda-radard and the command-line tools radar-record,
- radar-export and radar-map.")
+  # CPack puts the summary on the Description line and indents these lines itself (an empty
+  # line becomes " ."); Debian wants them under 80 columns.
+  set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "A desktop workbench for FMCW radar experiments: interactive lab
+tuning with live IF signal, range profile and waterfall, guided sensor
+characterization, and live map viewing during drives. Without a radar
+everything runs on the built-in physical simulator.
+
+Also contains the radar server lambda-radard and the command-line tools
+radar-record, radar-export, radar-map and radar-characterize.")
   # Qt loads its platform plugins (xcb, wayland) at run time: no binary links them.
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "qt6-translations-l10n")
@@ -60,13 +55,16 @@ elseif(RADAR_PACKAGE STREQUAL "server")
   set(CPACK_COMPONENTS_ALL tools service)
   set(CPACK_DEBIAN_PACKAGE_SECTION electronics)
   set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "radar server for the IGEP Radar Lambda module")
-  set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "radar server for the IGEP Radar Lambda module
- lambda-radard drives the Orion FMCW front end over the module's SPI bus and serves its
- frames over SCPI/TCP, as a systemd service running as its own user. Settings in
- /etc/default/lambda-radard; a random access token is made at install time.
- .
- Also contains the command-line tools radar-record, radar-export and radar-map.")
-  set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser")
+  set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "lambda-radard drives the Orion FMCW front end over the module's SPI
+bus and serves its frames over SCPI/TCP, as a systemd service running as
+its own user. Settings in /etc/default/lambda-radard; a random access
+token is made at install time.
+
+Also contains the command-line tools radar-record, radar-export,
+radar-map and radar-characterize.")
+  # The maintainer scripts' tools: adduser (the system user), init-system-helpers
+  # (deb-systemd-helper and deb-systemd-invoke, as dh_installsystemd's scripts use them).
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "adduser, init-system-helpers (>= 1.54~)")
   set(CPACK_DEBIAN_PACKAGE_CONFLICTS "radar-workbench")
   set(radarScripts ${PROJECT_SOURCE_DIR}/packaging/deb/lambda-radard)
   set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${radarScripts}/postinst ${radarScripts}/prerm ${radarScripts}/postrm

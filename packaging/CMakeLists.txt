@@ -10,14 +10,48 @@
 #   PREFIX/share/radar-workbench/scenes/default.json   lambda-radard's and the workbench's default scene
 #   PREFIX/share/doc/radar-workbench/user-guide.md     the workbench's Help > User guide
 
+# Which Debian package cpack makes (cmake/RadarPackaging.cmake); defined here because the
+# package's name names its documentation folder (Debian: /usr/share/doc/<package>).
+if(RADAR_BUILD_GUI)
+  set(radarDefaultPackage workbench)
+else()
+  set(radarDefaultPackage server)
+endif()
+set(RADAR_PACKAGE ${radarDefaultPackage} CACHE STRING "Which Debian package cpack makes: workbench or server")
+set_property(CACHE RADAR_PACKAGE PROPERTY STRINGS workbench server)
+
 set(RADAR_DATA_DIR ${CMAKE_INSTALL_DATADIR}/radar-workbench)
-# The package's name names its documentation folder (Debian: /usr/share/doc/<package>).
-set(RADAR_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/radar-workbench)
+if(RADAR_PACKAGE STREQUAL "server")
+  set(RADAR_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/lambda-radard)
+else()
+  set(RADAR_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/radar-workbench)
+endif()
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/scenes/ DESTINATION ${RADAR_DATA_DIR}/scenes
   COMPONENT tools FILES_MATCHING PATTERN "*.json")
-# GPL-3.0-or-later (QCustomPlot, which the workbench links, is GPL-3); Debian wants it as "copyright".
-install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${RADAR_DOC_DIR} RENAME copyright COMPONENT tools)
+# GPL-3.0-or-later (QCustomPlot, which the workbench links, is GPL-3). Debian wants a
+# machine-readable copyright that points at /usr/share/common-licenses/GPL-3, not the full text.
+install(FILES copyright DESTINATION ${RADAR_DOC_DIR} COMPONENT tools)
+
+# Debian wants a changelog in every package's doc folder; a native package's is changelog.gz.
+set(RADAR_PACKAGE_MAINTAINER "Radar workbench maintainers <maintainers@radar-workbench.invalid>"
+  CACHE STRING "The Maintainer field of the Debian packages")
+if(RADAR_PACKAGE STREQUAL "server")
+  set(RADAR_DEB_NAME lambda-radard)
+else()
+  set(RADAR_DEB_NAME radar-workbench)
+endif()
+# SOURCE_DATE_EPOCH, when set, makes the date (and so the package) reproducible.
+string(TIMESTAMP RADAR_CHANGELOG_DATE "%a, %d %b %Y %H:%M:%S +0000" UTC)
+configure_file(changelog.in ${CMAKE_CURRENT_BINARY_DIR}/changelog @ONLY)
+find_program(RADAR_GZIP gzip)
+if(RADAR_GZIP)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz
+    COMMAND ${RADAR_GZIP} -9nf -k ${CMAKE_CURRENT_BINARY_DIR}/changelog
+    DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/changelog VERBATIM)
+  add_custom_target(debian-changelog ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/changelog.gz DESTINATION ${RADAR_DOC_DIR} COMPONENT tools)
+endif()
 
 if(TARGET radar-workbench)
   install(FILES ${PROJECT_SOURCE_DIR}/docs/user-guide.md ${PROJECT_SOURCE_DIR}/docs/cli.md

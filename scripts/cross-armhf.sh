@@ -75,7 +75,7 @@ cmake -S . -B "$build" -DCMAKE_TOOLCHAIN_FILE="$PWD/cmake/toolchain-armhf.cmake"
   -DHDF5_C_LIBRARIES="$hdf5Lib" -DHDF5_INCLUDE_DIRS="$PWD/$hdf5/usr/include/hdf5/serial"
 
 suites=(core_tests sim_tests recording_tests mapping_tests driver_tests)
-targets=(lambda-radard radar-record radar-export radar-map manpages)
+targets=(lambda-radard radar-record radar-export radar-map manpages debian-changelog)
 [ "$programsOnly" = 0 ] && targets+=("${suites[@]}")
 [ "$bench" = ON ] && targets+=(radar-bench)
 cmake --build "$build" -j"$jobs" --target "${targets[@]}"

@@ -76,7 +76,9 @@ fi
 
 if [ "$module" = 1 ]; then
   bash scripts/cross-armhf.sh --programs
-  cmake build-armhf -DCMAKE_INSTALL_PREFIX=/usr -DRADAR_PACKAGE=server > build-armhf.package.log 2>&1 ||
+  # cross-armhf.sh built what the package holds: cpack must not build the test suites too.
+  cmake build-armhf -DCMAKE_INSTALL_PREFIX=/usr -DRADAR_PACKAGE=server -DCMAKE_SKIP_INSTALL_ALL_DEPENDENCY=ON \
+    > build-armhf.package.log 2>&1 ||
     { cat build-armhf.package.log; exit 1; }
   # dpkg-shlibdeps reads the target's architecture from the environment (objdump, shlibs).
   deb=$(DEB_HOST_ARCH=armhf DEB_HOST_GNU_TYPE=arm-linux-gnueabihf DEB_HOST_MULTIARCH=arm-linux-gnueabihf \
