@@ -37,6 +37,12 @@ FocusedMapper::FocusedMapper(const MappingParams &params)
     }
 }
 
+double FocusedMapper::carveEnd(const BeamShape &beam) const
+{
+    // Misses go on behind the last echo (what lies there would have answered through it).
+    return m_params.focusFreeBeyondScale > 0 ? std::min(m_params.rangeMaxM, beam.rEnd + m_params.focusFreeBeyondM) : beam.rEnd;
+}
+
 void FocusedMapper::prepare(const Measurement &m) { m_measurement = &m; }
 
 CellBox FocusedMapper::coverage(const BeamShape &beam) const
@@ -46,7 +52,7 @@ CellBox FocusedMapper::coverage(const BeamShape &beam) const
     BeamShape b = beam;
     b.exactArc = true;
     b.halfWidthRad = std::min(1.4, beam.halfWidthRad * m_params.focusSpan + 3 * m_params.focusAngularSigmaDeg * std::numbers::pi / 180.0);
-    b.rEnd = beam.rEnd + 2 * m_params.resolutionM;
+    b.rEnd = carveEnd(beam) + 2 * m_params.resolutionM;
     return beamBox(b, m_params.resolutionM);
 }
 
@@ -125,10 +131,11 @@ void FocusedMapper::findTargets(const ProfileInterpreter &profile)
 
 void FocusedMapper::buildFreeTable(const ProfileInterpreter &, double rEnd)
 {
-    // Free evidence by range: full in front of the first echo, times the two-way transmission
-    // through every echo passed (walls let some power through, brick -8 dB), none within the
-    // margin around an echo and none behind the last one. The floor is the same fraction of the
-    // free bound: behind a wall nothing becomes confidently free.
+    // Free evidence by range: full in front of the first echo, less behind every echo passed
+    // (walls let some power through, brick -8 dB), none within the margin around an echo, and
+    // on for focusFreeBeyondM behind the last one. The floor is the two-way transmission times
+    // the free bound: behind a wall nothing becomes confidently free, but a false echo placed
+    // there (a corner seen through the beam's flank) is cleared by the views that saw nothing.
     const MappingParams &P = m_params;
     const double binM = m_measurement->binM;
     m_freeStep = 0.5 * P.resolutionM;
@@ -147,10 +154,15 @@ void FocusedMapper::buildFreeTable(const ProfileInterpreter &, double rEnd)
             near |= d >= b0 * binM - margin && d <= b1 * binM + margin;
             passed += d > b1 * binM + margin;
         }
-        if (near || (N > 0 && passed == N))
+        const bool beyond = N > 0 && passed == N;
+        if (near || (beyond && P.focusFreeBeyondScale <= 0))
             continue;
+        // A surface behind k echoes would still have answered, through tau^k of the power: its
+        // absence weighs by the one-way share (exp 1/2) and behind the last echo a little more
+        // (nothing nearer can explain it), but the bound stays tau^k of the free bound.
         const double f = std::pow(pass, passed);
-        m_freeW[e] = static_cast<float>(P.focusFreeLogOdds * f);
+        const double weight = std::pow(f, P.focusFreeThroughExp) * (beyond ? P.focusFreeBeyondScale : 1.0);
+        m_freeW[e] = static_cast<float>(P.focusFreeLogOdds * std::min(1.0, weight));
         m_freeFloor[e] = static_cast<float>(m_lMin * f);
     }
 }
@@ -240,15 +252,44 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
         }
 }
 
+bool FocusedMapper::shadowed(const BeamShape &beam, double rangeM, std::initializer_list<double> bearings) const
+{
+    // An echo behind a surface the map already holds confidently is most likely not a surface
+    // (multi-path, or an edge seen through the beam's flank): walls pass -8 dB both ways.
+    if (m_params.focusShadowP >= 1.0)
+        return false;
+    const float lim = logit(m_params.focusShadowP);
+    const double res = m_grid.resolution();
+    const double end = rangeM - m_params.focusShadowMarginM;
+    const float *L = m_grid.occupancy().data();
+    for (double a : bearings) {
+        const double ux = std::cos(beam.headingRad + a), uy = std::sin(beam.headingRad + a);
+        bool blocked = false;
+        for (double d = m_params.rangeMinM; d < end && !blocked; d += 0.5 * res) {
+            const int cx = static_cast<int>(std::floor((beam.sx + d * ux) / res));
+            const int cy = static_cast<int>(std::floor((beam.sy + d * uy) / res));
+            if (cx < m_grid.originX() || cy < m_grid.originY() || cx >= m_grid.originX() + m_grid.width()
+                || cy >= m_grid.originY() + m_grid.height())
+                continue;
+            blocked = L[m_grid.index(cx, cy)] > lim;
+        }
+        if (!blocked)
+            return false;
+    }
+    return true;
+}
+
 void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &beam)
 {
     const Measurement &m = *m_measurement;
     const MappingParams &P = m_params;
     m_nu = novelty(m.pose);
     findTargets(profile);
-    buildFreeTable(profile, beam.rEnd);
+    BeamShape carve = beam;
+    carve.rEnd = carveEnd(beam);
+    buildFreeTable(profile, carve.rEnd);
     if (m_nu > 0)
-        carveFree(beam);
+        carveFree(carve);
     m_placed.clear();
     if (m_nu > 0) {
         // The strongest targets first; weak ones beyond focusMaxTargets are left unplaced.
@@ -260,11 +301,22 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
             order.resize(static_cast<std::size_t>(P.focusMaxTargets));
         for (const Target *t : order) {
             const BearingFit fit = fitBearing(m_history, m.pose, t->rangeM, t->levelDb, m_bearing, m_scores);
-            // Placed only where enough views had it in their beam and they agree better than the
-            // prior does (misfit below residualDb^2).
-            if (fit.atEdge || fit.views < P.focusMinViews || -fit.agreement >= P.focusResidualDb * P.focusResidualDb)
-                continue;
+            // Placed at its bearing only where enough views had it in their beam and they agree
+            // better than the prior does (misfit below residualDb^2).
+            const bool agreed = !(fit.atEdge || fit.views < P.focusMinViews || -fit.agreement >= P.focusResidualDb * P.focusResidualDb);
             const double level = std::clamp((t->levelDb - m_refDb) / P.focusLevelSpanDb, 0.1, 1.0);
+            // An extended surface answers where the boresight meets it, by its specular lobe at
+            // that incidence (thesis 6.2.2), and its level peaks where the boresight is normal
+            // to it, which is where the fit puts a point: so an echo whose level peaks near the
+            // boresight also counts there, whether or not the views pin down a point.
+            if (P.focusBoresightShare > 0 && std::abs(fit.bearingRad) <= P.focusBoresightMaxDeg * std::numbers::pi / 180.0
+                && !shadowed(beam, t->rangeM, {0.0})) {
+                BearingFit b = fit;
+                b.bearingRad = b.lowRad = b.highRad = 0;
+                place(beam, *t, b, m_nu * level * P.focusBoresightShare);
+            }
+            if (!agreed || shadowed(beam, t->rangeM, {fit.lowRad, fit.bearingRad, fit.highRad}))
+                continue;
             // An echo the views cannot pin down shares its weight over the bearings they allow:
             // a point seen from one place is spread thin, a wall seen along its length adds up.
             const double sa = P.focusAngularSigmaDeg * std::numbers::pi / 180.0;

@@ -10,6 +10,7 @@
 #include "echobearing.h"
 #include "mapper.h"
 
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
@@ -43,6 +44,8 @@ private:
     void carveFree(const BeamShape &beam);
     void place(const BeamShape &beam, const Target &t, const BearingFit &fit, double weight);
     double novelty(const SensorPose &pose);
+    double carveEnd(const BeamShape &beam) const;
+    bool shadowed(const BeamShape &beam, double rangeM, std::initializer_list<double> bearings) const;
 
     const Measurement *m_measurement = nullptr;
     ViewHistory m_history;

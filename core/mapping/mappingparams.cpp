@@ -71,6 +71,13 @@ const std::vector<Field> &fields()
         {"focusNoveltyDeg", &MappingParams::focusNoveltyDeg},
         {"focusClampMin", &MappingParams::focusClampMin},
         {"focusClampMax", &MappingParams::focusClampMax},
+        {"focusBoresightShare", &MappingParams::focusBoresightShare},
+        {"focusBoresightMaxDeg", &MappingParams::focusBoresightMaxDeg},
+        {"focusShadowP", &MappingParams::focusShadowP},
+        {"focusShadowMarginM", &MappingParams::focusShadowMarginM},
+        {"focusFreeThroughExp", &MappingParams::focusFreeThroughExp},
+        {"focusFreeBeyondScale", &MappingParams::focusFreeBeyondScale},
+        {"focusFreeBeyondM", &MappingParams::focusFreeBeyondM},
     };
     return table;
 }
@@ -167,6 +174,13 @@ std::string validate(const MappingParams &p)
         range("focusNoveltyDeg", p.focusNoveltyDeg, 0.001, 360.0, "0.001 to 360 degrees"),
         range("focusClampMin", p.focusClampMin, 0.0001, 0.4999, "0.0001 to 0.4999"),
         range("focusClampMax", p.focusClampMax, 0.5001, 0.9999, "0.5001 to 0.9999"),
+        range("focusBoresightShare", p.focusBoresightShare, 0.0, 10.0, "0 (off) to 10"),
+        range("focusBoresightMaxDeg", p.focusBoresightMaxDeg, 0.0, 90.0, "0 to 90 degrees"),
+        range("focusShadowP", p.focusShadowP, 0.5, 1.0, "0.5 to 1 (off)"),
+        range("focusShadowMarginM", p.focusShadowMarginM, 0.0, 10.0, "0 to 10 m"),
+        range("focusFreeThroughExp", p.focusFreeThroughExp, 0.0, 10.0, "0 to 10"),
+        range("focusFreeBeyondScale", p.focusFreeBeyondScale, 0.0, 1000.0, "0 (off) to 1000"),
+        range("focusFreeBeyondM", p.focusFreeBeyondM, 0.0, 25.0, "0 to 25 m"),
     };
     for (const std::string &c : checks)
         if (!c.empty())

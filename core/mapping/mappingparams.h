@@ -70,6 +70,13 @@ struct MappingParams {
     double focusNoveltyDeg = 2.0;      // ... or turned this much since the last one
     double focusClampMin = 0.12;       // log-odds bounds (as probabilities)
     double focusClampMax = 0.97;
+    double focusBoresightShare = 1.0;  // an echo also counts this much where the boresight meets it
+    double focusBoresightMaxDeg = 20.0;// ... if its fitted bearing is within this of the boresight
+    double focusShadowP = 0.65;        // no echo is placed behind a cell above this p (1 = off)
+    double focusShadowMarginM = 0.3;   // ... nearer than the echo by more than this
+    double focusFreeThroughExp = 0.5;  // a miss behind k echoes weighs (10^(focusPassDb/10))^(k exp)
+    double focusFreeBeyondScale = 2.5; // behind the last echo, times this (at most a full miss) ...
+    double focusFreeBeyondM = 6.0;     // ... up to this far behind it
 
     int directionBins() const;      // ceil(360 / directionBinDeg)
     double stepM() const { return interpolationStepM > 0 ? interpolationStepM : resolutionM / 2; }

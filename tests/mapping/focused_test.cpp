@@ -30,10 +30,15 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 class ReflectorSweep {
 public:
     ReflectorSweep(double rx, double ry)
+        : ReflectorSweep(R"("reflectors": [{"position": [)" + std::to_string(rx) + ", " + std::to_string(ry)
+                         + R"(, 1.0], "rcs_dbsm": 5}])")
+    {
+    }
+    // Any scene content (walls, reflectors) around a sensor at 1 m height.
+    explicit ReflectorSweep(const std::string &items)
     {
         const std::string json = R"({"format": "radar-scene/1", "name": "sweep", "seed": 2,
-            "sensor": {"position": [0, 0, 1.0]},
-            "reflectors": [{"position": [)" + std::to_string(rx) + ", " + std::to_string(ry) + R"(, 1.0], "rcs_dbsm": 5}]})";
+            "sensor": {"position": [0, 0, 1.0]}, )" + items + "}";
         std::string error;
         EXPECT_TRUE(sim::parseSceneText(json, m_scene, error)) << error;
         m_sim = std::make_unique<sim::Simulator>(m_scene);
@@ -232,4 +237,88 @@ TEST(FocusedMapper, NamedAndParsedLikeTheOthers)
     EXPECT_NE(error.find("focusResidualDb"), std::string::npos) << error;
     EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusHistory", 16}}, p, error)) << error;
     EXPECT_EQ(p.focusHistory, 16);
+}
+
+namespace {
+
+// The ideal profile with a strong false echo (as strong as the strongest bin) added at range r.
+Measurement withGhost(IdealProfiler &prof, const SensorPose &pose, double r)
+{
+    Measurement m = prof.measure(pose);
+    const float peak = *std::max_element(m.db.begin(), m.db.end());
+    for (std::size_t i = 0; i < m.db.size(); ++i)
+        if (std::abs(static_cast<double>(i) * m.binM - r) <= 1.01 * m.binM)
+            m.db[i] = std::max(m.db[i], peak);
+    return m;
+}
+
+// The highest occupancy of the cells in [x0, x1] x [y0, y1].
+float maxOccupancy(const MapSnapshot &s, double x0, double x1, double y0, double y1)
+{
+    float best = 0;
+    for (double x = x0; x <= x1 + 1e-9; x += 0.5 * s.resolution)
+        for (double y = y0; y <= y1 + 1e-9; y += 0.5 * s.resolution)
+            best = std::max(best, occupancyAt(s, x, y));
+    return best;
+}
+
+} // namespace
+
+TEST(FocusedMapper, AnEchoBehindAConfidentWallIsNotPlaced)
+{
+    // A brick wall at 3 m, mapped first; then every profile also shows an echo at 5 m, behind
+    // it, as strong as the wall (a multi-path ghost, or a corner seen through the beam's
+    // flank). The line of sight to it crosses a cell above focusShadowP (0.65), so it is not
+    // placed; with the rule off it becomes a wall of its own.
+    const GroundTruth truth = {wall(3.0, -4.0, 3.0, 4.0)};
+    const std::vector<SensorPose> drive = straightDrive(0, -0.5, 0, 0.5, 0.0, 120);
+    float ghost[2] = {0, 0}, front[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+        IdealProfiler prof(truth, {});
+        MappingParams params;
+        if (k == 1)
+            params.focusShadowP = 1.0;
+        auto mapper = makeMapper(Algorithm::Focused, params);
+        std::string error;
+        for (std::size_t i = 0; i < drive.size(); ++i)
+            ASSERT_TRUE(mapper->integrate(i < 40 ? prof.measure(drive[i]) : withGhost(prof, drive[i], 5.0), error)) << error;
+        const MapSnapshot s = mapper->snapshot();
+        front[k] = occupancyAt(s, 3.0, 0.0);
+        ghost[k] = maxOccupancy(s, 4.7, 5.2, -0.6, 0.6);
+    }
+    EXPECT_GT(front[0], 0.65);
+    EXPECT_LT(ghost[0], 0.65);
+    EXPECT_GT(front[1], 0.65);
+    EXPECT_GT(ghost[1], 0.65); // the rule, not something else, keeps it out
+}
+
+TEST(FocusedMapper, MissesBehindTheLastEchoClearAFalseEchoButFreeNothing)
+{
+    // A ghost at 5 m behind a wall at 3 m is placed (shadow rule off) while the wall is new;
+    // then the ghost goes away. Behind the last echo (the wall) a miss still counts, as a
+    // miss behind one wall, but bounded by the two-way transmission (-8 dB: p >= 0.42): the
+    // false echo is cleared, and the space behind the wall stays unknown, never free. Without
+    // misses behind the last echo the ghost stays.
+    const GroundTruth truth = {wall(3.0, -4.0, 3.0, 4.0)};
+    const std::vector<SensorPose> drive = straightDrive(0, -0.5, 0, 0.5, 0.0, 400);
+    float ghost[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+        IdealProfiler prof(truth, {});
+        MappingParams params;
+        params.focusShadowP = 1.0;
+        if (k == 1)
+            params.focusFreeBeyondScale = 0.0;
+        auto mapper = makeMapper(Algorithm::Focused, params);
+        std::string error;
+        for (std::size_t i = 0; i < drive.size(); ++i) {
+            ASSERT_TRUE(mapper->integrate(i < 60 ? withGhost(prof, drive[i], 5.0) : prof.measure(drive[i]), error)) << error;
+        }
+        const MapSnapshot s = mapper->snapshot();
+        ghost[k] = maxOccupancy(s, 4.7, 5.2, -0.6, 0.6);
+        if (k == 0)
+            for (double x : {4.0, 5.0, 6.0})
+                EXPECT_GT(occupancyAt(s, x, 0.0), 0.196) << x; // not free
+    }
+    EXPECT_LT(ghost[0], 0.65);
+    EXPECT_GT(ghost[1], 0.65);
 }
