@@ -15,6 +15,11 @@ function(radar_add_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+# The Qt suites' one QApplication and waitFor() (tests/support), shared by widgets, app, wizards.
+if(RADAR_BUILD_GUI)
+  add_subdirectory(support)
+endif()
+
 foreach(area core characterization sim recording mapping driver widgets app soak characterize wizards)
   set(part ${area})
   if(area MATCHES "^(characterization|sim|recording|mapping)$")

@@ -1837,6 +1837,14 @@ Zadejte první řádek jeho souboru s tokenem:</translation>
         <translation>pohyb otočné hlavice na pan %1°, tilt %2°</translation>
     </message>
     <message>
+        <source>%1 could not be checked on a frame: %2</source>
+        <translation>%1 nelze ověřit na snímku: %2</translation>
+    </message>
+    <message>
+        <source>the pan-tilt unit reported pan %1 deg, tilt %2 deg on frame %3, %4 s after it was told to move to pan %5 deg, tilt %6 deg</source>
+        <translation>otočná hlavice hlásila pan %1°, tilt %2° na snímku %3, %4 s poté, co měla přejet na pan %5°, tilt %6°</translation>
+    </message>
+    <message>
         <source>the linear stage's move to %1 m</source>
         <translation>pohyb lineárního posuvu na %1 m</translation>
     </message>
@@ -1894,6 +1902,14 @@ Zadejte první řádek jeho souboru s tokenem:</translation>
     <message>
         <source>Configuration (CONFigure:ALL?)</source>
         <translation>Konfigurace (CONFigure:ALL?)</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>Údaj</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Hodnota</translation>
     </message>
     <message>
         <source>not determined</source>

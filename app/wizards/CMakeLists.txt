@@ -12,6 +12,7 @@ add_library(radar_wizards STATIC
   intropage.cpp
   parametersmodel.cpp
   parameterspage.cpp
+  pdfpageflow.cpp
   plotbuilders.cpp
   procedurekind.cpp
   procedurerunner.cpp

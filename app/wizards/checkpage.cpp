@@ -88,16 +88,23 @@ void CheckPage::askLock()
     });
 }
 
-void CheckPage::askDevices()
+void CheckPage::onSuccess(client::DeviceCall *call, QString CheckInputs::*reason, std::function<void(client::DeviceCall *)> next)
 {
-    client::DeviceCall *call = track(m_context->devices->presence());
-    connect(call, &client::DeviceCall::finished, this, [this, call] {
+    track(call);
+    connect(call, &client::DeviceCall::finished, this, [this, call, reason, next] {
         if (call != m_call)
             return;
         if (!call->ok()) {
-            m_context->check.devicesError = call->error();
+            m_context->check.*reason = call->error();
             return finish();
         }
+        next(call);
+    });
+}
+
+void CheckPage::askDevices()
+{
+    onSuccess(m_context->devices->presence(), &CheckInputs::devicesError, [this](client::DeviceCall *call) {
         m_context->check.devices = call->info();
         m_context->check.autoHandSteps = m_context->useSimulatorScene && call->info().simulation;
         m_context->instrument->setAutoHandSteps(m_context->check.autoHandSteps);
@@ -111,28 +118,15 @@ void CheckPage::askDevices()
 
 void CheckPage::loadScene()
 {
-    client::DeviceCall *call = track(m_context->devices->loadScene(m_context->sceneJson()));
-    connect(call, &client::DeviceCall::finished, this, [this, call] {
-        if (call != m_call)
-            return;
-        if (!call->ok()) {
-            m_context->check.targetError = call->error();
-            return finish();
-        }
-        askConfig();
-    });
+    onSuccess(m_context->devices->loadScene(m_context->sceneJson()), &CheckInputs::targetError, [this](client::DeviceCall *) { askConfig(); });
 }
 
 void CheckPage::askConfig()
 {
-    client::DeviceCall *call = track(m_context->devices->configTexts(-1));
-    connect(call, &client::DeviceCall::finished, this, [this, call] {
-        if (call != m_call)
-            return;
-        const auto errors = call->ok() ? fromJsonText(call->texts().value(0).toStdString(), RadarConfig{}, m_context->config, "CONF:ALL?")
-                                       : std::vector<FieldError>{};
-        if (!call->ok() || !errors.empty()) {
-            m_context->check.targetError = call->ok() ? QString::fromStdString(errors.front().message) : call->error();
+    onSuccess(m_context->devices->configTexts(-1), &CheckInputs::targetError, [this](client::DeviceCall *call) {
+        const auto errors = fromJsonText(call->texts().value(0).toStdString(), RadarConfig{}, m_context->config, "CONF:ALL?");
+        if (!errors.empty()) {
+            m_context->check.targetError = QString::fromStdString(errors.front().message);
             return finish();
         }
         measureTarget();
@@ -141,14 +135,7 @@ void CheckPage::askConfig()
 
 void CheckPage::measureTarget()
 {
-    client::DeviceCall *call = track(m_context->devices->collect(FrameKind::If, kTargetFrames));
-    connect(call, &client::DeviceCall::finished, this, [this, call] {
-        if (call != m_call)
-            return;
-        if (!call->ok()) {
-            m_context->check.targetError = call->error();
-            return finish();
-        }
+    onSuccess(m_context->devices->collect(FrameKind::If, kTargetFrames), &CheckInputs::targetError, [this](client::DeviceCall *call) {
         IfProcessor processor(m_context->config);
         std::vector<Frame> spectra;
         for (const Frame &f : call->frames()) {

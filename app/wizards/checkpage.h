@@ -6,7 +6,10 @@
 
 #include "checkmodel.h"
 
+#include <functional>
+
 #include <QPointer>
+#include <QString>
 #include <QWizardPage>
 
 class QPushButton;
@@ -43,6 +46,9 @@ private:
     void show();
     // Keeps the one call in flight; a new check drops the old one's answer.
     client::DeviceCall *track(client::DeviceCall *call);
+    // Tracks `call`; when it fails its error goes to the check's `reason` field and the checks
+    // end, otherwise `next` runs with it.
+    void onSuccess(client::DeviceCall *call, QString CheckInputs::*reason, std::function<void(client::DeviceCall *)> next);
 
     WizardContext *m_context;
     QTreeWidget *m_list;

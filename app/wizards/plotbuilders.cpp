@@ -139,6 +139,8 @@ void crossSections(QCustomPlot *plot, const BeamReport &report)
     plot->rescaleAxes();
     plot->yAxis->setRange(std::max(-40.0, plot->yAxis->range().lower), 1.0);
     showLegend(plot);
+    // The main lobe fills the top; below it, between the flanks, the plot is empty.
+    plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignHCenter);
     plot->replot();
 }
 
@@ -194,6 +196,9 @@ void rangeEstimates(QCustomPlot *plot, const RangeReport &report)
     plot->xAxis->setLabel(tr("true range (m)"));
     plot->yAxis->setLabel(tr("estimated range (m)"));
     plot->rescaleAxes();
+    // A margin, so the first and last steps' dots are not cut in half by the axes.
+    for (QCPAxis *axis : {plot->xAxis, plot->yAxis})
+        axis->scaleRange(1.08, axis->range().center());
     showLegend(plot);
     plot->legend->setVisible(true);
     plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
@@ -204,11 +209,18 @@ void rangeHistogram(QCustomPlot *plot, const RangeReport &report)
 {
     clear(plot);
     int i = 0;
+    double fromCm = 0, toCm = 0, most = 1;
+    bool any = false;
     for (const auto &[h, name] : {std::pair{&report.histogram, tr("maximum bin (thesis)")}, std::pair{&report.refinedHistogram, tr("refined")}}) {
         if (h->counts.empty() || h->binWidthM <= 0) {
             ++i;
             continue;
         }
+        const double lo = h->fromM * 100.0, hi = (h->fromM + h->counts.size() * h->binWidthM) * 100.0;
+        fromCm = any ? std::min(fromCm, lo) : lo;
+        toCm = any ? std::max(toCm, hi) : hi;
+        any = true;
+        most = std::max(most, static_cast<double>(*std::max_element(h->counts.begin(), h->counts.end())));
         auto *bars = new QCPBars(plot->xAxis, plot->yAxis);
         QVector<double> x, y;
         for (std::size_t k = 0; k < h->counts.size(); ++k) {
@@ -226,7 +238,10 @@ void rangeHistogram(QCustomPlot *plot, const RangeReport &report)
     }
     plot->xAxis->setLabel(tr("error (cm)"));
     plot->yAxis->setLabel(tr("frames"));
-    plot->rescaleAxes();
+    // The bins' edges, not their centres (rescaleAxes cut the outer bars in half), and room
+    // above the tallest bar for the legend.
+    plot->xAxis->setRange(fromCm, toCm > fromCm ? toCm : fromCm + 1);
+    plot->yAxis->setRange(0, most * 1.25);
     showLegend(plot);
     plot->replot();
 }
@@ -256,6 +271,11 @@ void materialsSpectra(QCustomPlot *plot, const MaterialsReport &report)
     plot->xAxis->setRange(0, std::max(1.0, report.reflectorM * 1.6));
     plot->yAxis->setRange(std::max(-100.0, plot->yAxis->range().lower), plot->yAxis->range().upper + 3);
     showLegend(plot);
+    // Ten names in one column covered the reflector's echo; in columns of five, bottom right,
+    // they sit below the spectra's noise floor.
+    plot->legend->setWrap(5);
+    plot->legend->setFillOrder(QCPLayoutGrid::foRowsFirst, true);
+    plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
     plot->replot();
 }
 

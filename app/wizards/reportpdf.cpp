@@ -1,8 +1,14 @@
 #include "reportpdf.h"
 
+#include "pdfpageflow.h"
+
+#include <qcustomplot.h>
+
+#include <QChartView>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QFile>
+#include <QJsonDocument>
 #include <QLocale>
 #include <QPainter>
 #include <QPdfWriter>
@@ -15,52 +21,29 @@ QString tr(const char *text)
     return QCoreApplication::translate("radar::wizards", text);
 }
 
-// Lays text and pictures down the pages, starting a new page when the next one does not fit.
-class PageFlow {
-public:
-    PageFlow(QPdfWriter &writer, QPainter &painter) : m_writer(writer), m_p(painter)
-    {
-        m_width = m_writer.width();
-        m_height = m_writer.height();
-    }
-    void text(const QString &t, int pointSize, bool bold = false)
-    {
-        QFont f = m_p.font();
-        f.setPointSize(pointSize);
-        f.setBold(bold);
-        m_p.setFont(f);
-        const QRect bounds = m_p.boundingRect(QRect(0, 0, m_width, m_height), Qt::TextWordWrap, t);
-        room(bounds.height());
-        m_p.drawText(QRect(0, m_y, m_width, bounds.height()), Qt::TextWordWrap, t);
-        m_y += bounds.height() + bounds.height() / 4;
-    }
-    void picture(const QPixmap &pm)
-    {
-        const int w = m_width * 8 / 10;
-        const int h = pm.width() > 0 ? w * pm.height() / pm.width() : 0;
-        room(h);
-        m_p.drawPixmap(QRect((m_width - w) / 2, m_y, w, h), pm);
-        m_y += h + m_height / 60;
-    }
-
-private:
-    void room(int h)
-    {
-        if (m_y > 0 && m_y + h > m_height) {
-            m_writer.newPage();
-            m_y = 0;
-        }
-    }
-    QPdfWriter &m_writer;
-    QPainter &m_p;
-    int m_width = 0, m_height = 0, m_y = 0;
-};
-
+// A figure at a size of its own rather than the results page's cell (a tall narrow column in a
+// three-column grid): line plots and bar charts wide, polar charts square. Rendered, not
+// grabbed from the screen, so it is as sharp as the page allows.
 QPixmap render(QWidget *w)
 {
-    if (w->width() < 200 || w->height() < 150)
-        w->resize(800, 500);
-    return w->grab();
+    constexpr int kWidth = 800, kWide = 450; // drawn the text's width: the plots' 9 pt labels read as about 7 pt
+    if (auto *plot = qobject_cast<QCustomPlot *>(w))
+        return plot->toPixmap(kWidth, kWide, 1.0);
+    auto *view = qobject_cast<QChartView *>(w);
+    const bool polar = view && view->chart() && view->chart()->chartType() == QChart::ChartTypePolar;
+    const QSize saved = w->size();
+    w->resize(polar ? QSize(kWidth * 3 / 4, kWidth * 3 / 4) : QSize(kWidth, kWide));
+    const QPixmap pm = w->grab();
+    w->resize(saved);
+    return pm;
+}
+
+// The configuration one key a line (the server sends it compact, one line without spaces).
+QStringList configLines(const QString &json)
+{
+    const QJsonDocument doc = QJsonDocument::fromJson(json.toUtf8());
+    const QString text = doc.isNull() ? json : QString::fromUtf8(doc.toJson(QJsonDocument::Indented));
+    return text.trimmed().split(QLatin1Char('\n'));
 }
 } // namespace
 
@@ -79,20 +62,20 @@ bool writePdfReport(const QString &path, const PdfReport &report, QString &error
             error = tr("cannot write the PDF %1").arg(path);
             return false;
         }
-        PageFlow flow(writer, painter);
-        flow.text(report.title, 18, true);
-        flow.text(tr("Date: %1").arg(QLocale().toString(QDateTime::currentDateTime(), QLocale::LongFormat)), 10);
+        const QString date = QLocale().toString(QDateTime::currentDateTime(), QLocale::LongFormat);
+        PdfPageFlow flow(writer, painter, report.title + QStringLiteral(" - ") + date);
+        flow.heading(report.title, 18);
+        flow.text(tr("Date: %1").arg(date), 10);
         flow.text(tr("Server: %1").arg(report.server), 10);
         flow.text(tr("Recording: %1").arg(report.recordingPath), 10);
-        flow.text(tr("Results"), 13, true);
-        for (const auto &[label, value] : report.rows)
-            flow.text(label + QStringLiteral(": ") + value, 10);
-        for (const auto &[caption, widget] : report.figures) {
-            flow.text(caption, 12, true);
-            flow.picture(render(widget));
-        }
-        flow.text(tr("Configuration (CONFigure:ALL?)"), 12, true);
-        flow.text(report.configJson, 7);
+        if (!report.outcome.isEmpty())
+            flow.text(report.outcome, 10);
+        flow.heading(tr("Results"), 13);
+        flow.table(tr("Figure"), tr("Value"), report.rows, 10);
+        for (const auto &[caption, widget] : report.figures)
+            flow.figure(caption, render(widget));
+        flow.code(tr("Configuration (CONFigure:ALL?)"), configLines(report.configJson), 7);
+        flow.finish();
         painter.end();
     }
     QFile::remove(path);

@@ -1,6 +1,7 @@
 #pragma once
-// The PDF report of a run: title, date, server identity, configuration, every figure of the
-// results page (rendered from the same widgets) and the summary table. QPdfWriter, A4.
+// The PDF report of a run: title, date, server identity, the run's outcome, the summary table,
+// every figure of the results page (rendered from the same widgets) and the configuration.
+// QPdfWriter, A4, numbered pages.
 
 #include "reportsummary.h"
 
@@ -17,6 +18,7 @@ struct PdfReport {
     QString server;
     QString configJson;
     QString recordingPath;
+    QString outcome;                                      // all steps measured, or why it stopped
     SummaryRows rows;
     std::vector<std::pair<QString, QWidget *>> figures;  // caption, widget
 };

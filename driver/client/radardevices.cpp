@@ -5,6 +5,7 @@
 #include "framecodec.h"
 #include "numbertext.h"
 
+#include <cmath>
 #include <span>
 
 namespace radar::client {
@@ -12,6 +13,10 @@ namespace radar::client {
 namespace {
 
 constexpr int kHardwareMissing = -241;
+
+// Angles on the frame header are float32: a target given in double is met within this (the
+// sync client's tolerance, syncdevices.cpp).
+constexpr double kAngleToleranceDeg = 0.01;
 
 QString number(double v)
 {
@@ -50,7 +55,8 @@ DeviceCall *RadarDevices::newCall(int timeoutMs)
         call->m_timeout = new QTimer(call);
         call->m_timeout->setSingleShot(true);
         connect(call->m_timeout, &QTimer::timeout, call, [call, timeoutMs] {
-            call->finish(false, -230, tr("no answer within %1 s").arg(timeoutMs / 1000.0));
+            const QString noAnswer = tr("no answer within %1 s").arg(timeoutMs / 1000.0);
+            call->finish(false, -230, call->m_timeoutError.isEmpty() ? noAnswer : call->m_timeoutError);
         });
         call->m_timeout->start(timeoutMs);
     }
@@ -110,10 +116,12 @@ void RadarDevices::probe(DeviceCall *call, const QStringList &queries, int index
     });
 }
 
-void RadarDevices::awaitMotion(DeviceCall *call, const QString &what)
+void RadarDevices::awaitMotion(DeviceCall *call, const QString &what, std::function<void()> arrived)
 {
-    send(call, QStringLiteral("*OPC?"), true, what, [call, what](const QByteArray &answer) {
-        if (answer.trimmed() == "1")
+    send(call, QStringLiteral("*OPC?"), true, what, [call, what, arrived](const QByteArray &answer) {
+        if (answer.trimmed() == "1" && arrived)
+            arrived();
+        else if (answer.trimmed() == "1")
             call->finish(true);
         else
             call->finish(false, -100, tr("%1: *OPC? answered \"%2\"").arg(what, QString::fromLatin1(answer.left(40))));
@@ -124,12 +132,35 @@ DeviceCall *RadarDevices::movePanTilt(double panDeg, double tiltDeg, int timeout
 {
     DeviceCall *call = newCall(timeoutMs);
     const QString what = tr("the pan-tilt unit's move to pan %1 deg, tilt %2 deg").arg(number(panDeg), number(tiltDeg));
-    send(call, QStringLiteral("PTU:PAN ") + number(panDeg), false, what, [this, call, what, tiltDeg](const QByteArray &) {
-        send(call, QStringLiteral("PTU:TILT ") + number(tiltDeg), false, what, [this, call, what](const QByteArray &) {
-            awaitMotion(call, what);
+    send(call, QStringLiteral("PTU:PAN ") + number(panDeg), false, what, [this, call, what, panDeg, tiltDeg](const QByteArray &) {
+        send(call, QStringLiteral("PTU:TILT ") + number(tiltDeg), false, what, [this, call, what, panDeg, tiltDeg](const QByteArray &) {
+            awaitMotion(call, what, [this, call, what, panDeg, tiltDeg] { awaitAngles(call, panDeg, tiltDeg, what, QStringLiteral("MEAS:IF?")); });
         });
     });
     return call;
+}
+
+// The measurement query's frame starts after *OPC? answered, so it is the first that can show
+// the arrival; the frames after it follow in the ring until the call's timeout.
+void RadarDevices::awaitAngles(DeviceCall *call, double panDeg, double tiltDeg, const QString &what, const QString &query)
+{
+    send(call, query, true, what, [this, call, panDeg, tiltDeg, what](const QByteArray &block) {
+        Frame f;
+        std::string error;
+        std::span<const std::uint8_t> span(reinterpret_cast<const std::uint8_t *>(block.constData()), static_cast<std::size_t>(block.size()));
+        if (!decodeFrame(span, f, error))
+            return call->finish(false, -100, tr("%1 could not be checked on a frame: %2").arg(what, QString::fromStdString(error)));
+        if (std::fabs(f.panDeg - panDeg) <= kAngleToleranceDeg && std::fabs(f.tiltDeg - tiltDeg) <= kAngleToleranceDeg)
+            return call->finish(true);
+        // Said if the timeout comes first: the unit lags, slips or ignores the command.
+        const double waitedS = call->m_timeout ? call->m_timeout->interval() / 1000.0 : 0.0;
+        call->m_timeoutError = tr("the pan-tilt unit reported pan %1 deg, tilt %2 deg on frame %3, %4 s after it was told to move to pan %5 deg, tilt %6 deg")
+                                   .arg(QString::number(f.panDeg, 'f', 2), QString::number(f.tiltDeg, 'f', 2))
+                                   .arg(f.seq)
+                                   .arg(waitedS)
+                                   .arg(number(panDeg), number(tiltDeg));
+        awaitAngles(call, panDeg, tiltDeg, what, QStringLiteral("FETC:IF? %1").arg(f.seq));
+    });
 }
 
 DeviceCall *RadarDevices::moveStage(double positionM, int timeoutMs)

@@ -63,6 +63,7 @@ private:
     bool m_ok = false;
     int m_code = 0;
     QString m_error;
+    QString m_timeoutError; // what the timeout says instead of "no answer", when a step knows more
     std::vector<Frame> m_frames;
     QStringList m_texts;
     DeviceInfo m_info;
@@ -78,7 +79,10 @@ public:
     RadarClient *client() const { return m_client; }
 
     DeviceCall *presence();
-    // Both axes at once, then *OPC? (waits for the motion); timeoutMs bounds the wait.
+    // Both axes at once, then *OPC? (waits for the motion), then fresh frames until one carries
+    // the commanded angles (as SyncDevices::movePanTilt): *OPC? alone trusts the unit's own word,
+    // and a unit that lags or does not move would stamp the wrong angles on every frame of the
+    // step. timeoutMs bounds the whole wait; the error then names the angles last reported.
     DeviceCall *movePanTilt(double panDeg, double tiltDeg, int timeoutMs = 30000);
     DeviceCall *moveStage(double positionM, int timeoutMs = 30000);
     // An empty material removes the sample (SIM:SAMP NONE).
@@ -102,7 +106,9 @@ private:
     void send(DeviceCall *call, const QString &scpi, bool isQuery, const QString &what,
               std::function<void(const QByteArray &answer)> next);
     void probe(DeviceCall *call, const QStringList &queries, int index);
-    void awaitMotion(DeviceCall *call, const QString &what);
+    void awaitMotion(DeviceCall *call, const QString &what, std::function<void()> arrived = {});
+    // MEAS:IF? then FETC:IF? <seq> until a frame's angles are (pan, tilt).
+    void awaitAngles(DeviceCall *call, double panDeg, double tiltDeg, const QString &what, const QString &query);
     void fetchNext(DeviceCall *call, FrameKind kind, int n);
     bool addFrame(DeviceCall *call, const QByteArray &block);
 

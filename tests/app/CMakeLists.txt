@@ -1,7 +1,6 @@
 if(TARGET radar_workbench_lib)
   radar_add_test_suite(app_tests
     SOURCES
-      qtenvironment.cpp
       cli_test.cpp
       endtoend_test.cpp
       mainwindow_test.cpp
@@ -11,7 +10,7 @@ if(TARGET radar_workbench_lib)
       locale_test.cpp
       mapfeeder_test.cpp
       mapwindow_test.cpp
-    LIBS radar_workbench_lib radar_mapinputs radar_sim Qt6::Test)
+    LIBS radar_workbench_lib radar_mapinputs radar_sim radar_test_qtsupport Qt6::Test)
   # The command-line tests run the program itself.
   add_dependencies(app_tests radar-workbench)
 endif()

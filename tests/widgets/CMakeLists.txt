@@ -1,6 +1,5 @@
 radar_add_test_suite(widgets_tests
   SOURCES
-    qtenvironment.cpp
     colormap_test.cpp
     connectionmodel_test.cpp
     fielderrortext_test.cpp
@@ -15,4 +14,4 @@ radar_add_test_suite(widgets_tests
     presetstore_test.cpp
     tracestatistics_test.cpp
     waterfallbuffer_test.cpp
-  LIBS radar_widgets Qt6::Test)
+  LIBS radar_widgets radar_test_qtsupport Qt6::Test)

@@ -1,11 +1,12 @@
 if(TARGET radar_wizards)
   radar_add_test_suite(wizards_tests
     SOURCES
-      qtenvironment.cpp
       models_test.cpp
       runner_test.cpp
       qtinstrument_test.cpp
+      ptuarrival_test.cpp
+      reportlayout_test.cpp
       wizard_test.cpp
       screenshots_test.cpp
-    LIBS radar_wizards radar_driver radar_recording Qt6::Test)
+    LIBS radar_wizards radar_driver radar_recording radar_test_qtsupport Qt6::Test)
 endif()

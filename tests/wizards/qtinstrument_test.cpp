@@ -6,7 +6,7 @@
 #include "radardevices.h"
 #include "waitfor.h"
 
-#include "radarserver.h"
+#include "simserver.h"
 
 #include <QSignalSpy>
 
@@ -19,27 +19,12 @@ using characterization::Request;
 
 namespace {
 
-struct SimServer {
-    SimServer()
-    {
-        server::ServerOptions o;
-        o.backend = "sim";
-        o.host = "127.0.0.1";
-        o.port = 0;
-        o.fast = true;
-        o.quiet = true;
-        srv = std::make_unique<server::RadarServer>(o);
-        std::string error;
-        EXPECT_TRUE(srv->start(error)) << error;
-    }
-    std::unique_ptr<server::RadarServer> srv;
-};
-
 class QtInstrumentTest : public ::testing::Test {
 protected:
     void SetUp() override
     {
-        client.connectToServer("127.0.0.1", server.srv->port());
+        ASSERT_TRUE(sim);
+        client.connectToServer("127.0.0.1", sim->port());
         ASSERT_TRUE(test::waitFor([&] { return client.state() == RadarClient::State::Connected; }, 5000)) << client.stateReason().toStdString();
     }
     bool await(DeviceCall *call, int ms = 15000)
@@ -47,7 +32,7 @@ protected:
         QSignalSpy spy(call, &DeviceCall::finished);
         return spy.wait(ms) || call->isFinished();
     }
-    SimServer server;
+    std::unique_ptr<server::RadarServer> sim = test::startSimServer();
     RadarClient client;
     RadarDevices devices{&client};
 };
@@ -194,7 +179,7 @@ TEST_F(QtInstrumentTest, FailuresAreToldApart)
     // The server goes: Lost, with the reason.
     instrument.setSink(nullptr);
     instrument.begin(collect);
-    server.srv->stop();
+    sim->stop();
     ASSERT_TRUE(ready.wait(15000));
     EXPECT_EQ(instrument.poll(reply), Reply::Status::Lost) << reply.reason;
     EXPECT_FALSE(reply.reason.empty());

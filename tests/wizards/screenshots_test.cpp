@@ -1,12 +1,13 @@
 // The user guide's pictures: each wizard run on the simulator offscreen with coarse steps, its
 // results page saved as docs/images/wizard-PROCEDURE.png. Only when RADAR_WIZARD_SCREENSHOTS
-// names the folder to write to; otherwise the test checks that every wizard reaches its results.
+// names the folder to write to (with each PDF report beside it); otherwise the test checks that
+// every wizard reaches its results.
 #include "characterizewizard.h"
 #include "resultspage.h"
 #include "waitfor.h"
 #include "wizardcontext.h"
 
-#include "radarserver.h"
+#include "simserver.h"
 
 #include <QDir>
 #include <QTemporaryDir>
@@ -19,17 +20,10 @@ using namespace radar::wizards;
 namespace {
 void runToResults(ProcedureKind kind, const QString &args)
 {
-    server::ServerOptions o;
-    o.backend = "sim";
-    o.host = "127.0.0.1";
-    o.port = 0;
-    o.fast = true;
-    o.quiet = true;
-    server::RadarServer srv(o);
-    std::string startError;
-    ASSERT_TRUE(srv.start(startError)) << startError;
+    const auto srv = test::startSimServer();
+    ASSERT_TRUE(srv);
     client::RadarClient client;
-    client.connectToServer("127.0.0.1", srv.port());
+    client.connectToServer("127.0.0.1", srv->port());
     QTemporaryDir dir;
     CharacterizeWizard wizard(kind, &client, true);
     wizard.context()->recordingFolder = dir.path();
@@ -43,6 +37,10 @@ void runToResults(ProcedureKind kind, const QString &args)
     if (!folder.isEmpty()) {
         QTest::qWait(300); // let the charts lay out
         EXPECT_TRUE(wizard.grab().save(QDir(folder).filePath("wizard-" + procedureName(kind) + ".png")));
+        // The PDF report beside it, to look at page by page (pdftoppm).
+        QString error;
+        EXPECT_TRUE(wizard.resultsPage()->exportPdf(QDir(folder).filePath("wizard-" + procedureName(kind) + ".pdf"), error))
+            << error.toStdString();
     }
 }
 } // namespace

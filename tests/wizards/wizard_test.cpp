@@ -9,7 +9,7 @@
 #include "waitfor.h"
 #include "wizardcontext.h"
 
-#include "radarserver.h"
+#include "simserver.h"
 #include "recordingreader.h"
 
 #include <QFile>
@@ -26,25 +26,10 @@
 using namespace radar;
 using namespace radar::wizards;
 
-namespace {
-std::unique_ptr<server::RadarServer> simServer()
-{
-    server::ServerOptions o;
-    o.backend = "sim";
-    o.host = "127.0.0.1";
-    o.port = 0;
-    o.fast = true;
-    o.quiet = true;
-    auto srv = std::make_unique<server::RadarServer>(o);
-    std::string error;
-    EXPECT_TRUE(srv->start(error)) << error;
-    return srv;
-}
-} // namespace
-
 TEST(Wizard, BeamRunsOnTheSimulatorToItsResultsAndExports)
 {
-    auto srv = simServer();
+    const auto srv = test::startSimServer();
+    ASSERT_TRUE(srv);
     client::RadarClient client;
     client.connectToServer("127.0.0.1", srv->port());
     QTemporaryDir dir;

@@ -1,5 +1,6 @@
 // One QApplication for the whole suite, on the offscreen platform so no display is needed.
 #include <QApplication>
+#include <QFileInfo>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
@@ -15,13 +16,15 @@ public:
         qputenv("QT_QPA_PLATFORM", "offscreen");
         QStandardPaths::setTestModeEnabled(true);
         static int argc = 1;
-        static char name[] = "app_tests";
+        static char name[] = "radar-tests";
         static char *argv[] = {name, nullptr};
-        // Settings written by the tests (layout, plot settings) stay out of the user's.
+        // Settings written by the tests (layout, plot settings, wizard fields) stay out of the
+        // user's, and out of the other suites' that may run at the same time.
         qputenv("XDG_CONFIG_HOME", m_config.path().toLocal8Bit());
         m_app = std::make_unique<QApplication>(argc, argv);
         QApplication::setOrganizationName("radar-workbench-tests");
-        QApplication::setApplicationName("app_tests");
+        // The suite's own name (app_tests, widgets_tests, ...), from the running executable.
+        QApplication::setApplicationName(QFileInfo(QApplication::applicationFilePath()).completeBaseName());
     }
     void TearDown() override { m_app.reset(); }
 

@@ -1,0 +1,148 @@
+#include "pdfpageflow.h"
+
+#include <QFontDatabase>
+#include <QPainter>
+#include <QPdfWriter>
+
+#include <algorithm>
+
+namespace radar::wizards {
+
+PdfPageFlow::PdfPageFlow(QPdfWriter &writer, QPainter &painter, const QString &footer)
+    : m_writer(writer), m_p(painter), m_footer(footer), m_base(painter.font())
+{
+    m_width = m_writer.width();
+    m_footerHeight = heightOf(QStringLiteral("X"), font(8), m_width, 0) * 2;
+    m_height = m_writer.height() - m_footerHeight; // the footer's band stays free
+}
+
+QFont PdfPageFlow::font(int pointSize, bool bold, bool fixed) const
+{
+    QFont f = fixed ? QFontDatabase::systemFont(QFontDatabase::FixedFont) : m_base;
+    f.setPointSize(pointSize);
+    f.setBold(bold);
+    return f;
+}
+
+int PdfPageFlow::heightOf(const QString &text, const QFont &f, int width, int flags) const
+{
+    m_p.setFont(f);
+    return m_p.boundingRect(QRect(0, 0, width, 1 << 20), flags, text).height();
+}
+
+void PdfPageFlow::room(int height)
+{
+    if (m_y > 0 && m_y + height > m_height)
+        newPage();
+}
+
+void PdfPageFlow::newPage()
+{
+    footer();
+    m_writer.newPage();
+    ++m_page;
+    m_y = 0;
+}
+
+void PdfPageFlow::footer()
+{
+    m_p.setFont(font(8));
+    m_p.setPen(Qt::darkGray);
+    const QRect band(0, m_height + m_footerHeight / 2, m_width, m_footerHeight / 2);
+    m_p.drawText(band, Qt::AlignLeft | Qt::AlignVCenter, m_footer);
+    m_p.drawText(band, Qt::AlignRight | Qt::AlignVCenter, QString::number(m_page));
+    m_p.setPen(Qt::black);
+}
+
+void PdfPageFlow::finish()
+{
+    footer();
+}
+
+void PdfPageFlow::heading(const QString &t, int pointSize)
+{
+    const QFont f = font(pointSize, true);
+    const int h = heightOf(t, f, m_width, Qt::TextWordWrap);
+    room(h * 4); // never alone at the foot of a page: some of what it heads comes with it
+    m_y += m_y > 0 ? h / 2 : 0;
+    m_p.setFont(f);
+    m_p.drawText(QRect(0, m_y, m_width, h), Qt::TextWordWrap, t);
+    m_y += h + h / 4;
+}
+
+void PdfPageFlow::text(const QString &t, int pointSize)
+{
+    const QFont f = font(pointSize);
+    const int h = heightOf(t, f, m_width, Qt::TextWordWrap);
+    room(h);
+    m_p.setFont(f);
+    m_p.drawText(QRect(0, m_y, m_width, h), Qt::TextWordWrap, t);
+    m_y += h + h / 5;
+}
+
+void PdfPageFlow::code(const QString &title, const QStringList &lines, int pointSize)
+{
+    const QFont f = font(pointSize, false, true);
+    std::vector<int> heights;
+    int total = heightOf(title, font(12, true), m_width, Qt::TextWordWrap) * 2;
+    for (const QString &line : lines) {
+        heights.push_back(heightOf(line.isEmpty() ? QStringLiteral(" ") : line, f, m_width, Qt::TextWrapAnywhere));
+        total += heights.back();
+    }
+    if (total <= m_height)
+        room(total);
+    heading(title, 12);
+    m_p.setFont(f);
+    for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
+        room(heights[static_cast<std::size_t>(i)]);
+        m_p.setFont(f);
+        m_p.drawText(QRect(0, m_y, m_width, heights[static_cast<std::size_t>(i)]), Qt::TextWrapAnywhere, lines[i]);
+        m_y += heights[static_cast<std::size_t>(i)];
+    }
+}
+
+void PdfPageFlow::table(const QString &first, const QString &second, const std::vector<std::pair<QString, QString>> &rows, int pointSize)
+{
+    const int labelWidth = m_width * 2 / 5, pad = m_width / 150;
+    auto row = [&](const QString &a, const QString &b, bool bold) {
+        const QFont f = font(pointSize, bold);
+        const int flags = Qt::TextWordWrap | Qt::AlignVCenter;
+        const int h = std::max(heightOf(a, f, labelWidth - 2 * pad, flags), heightOf(b, f, m_width - labelWidth - 2 * pad, flags)) + 2 * pad;
+        room(h);
+        m_p.setFont(f);
+        if (bold)
+            m_p.fillRect(QRect(0, m_y, m_width, h), QColor(235, 235, 235));
+        m_p.setPen(QColor(170, 170, 170));
+        m_p.drawRect(QRect(0, m_y, labelWidth, h));
+        m_p.drawRect(QRect(labelWidth, m_y, m_width - labelWidth, h));
+        m_p.setPen(Qt::black);
+        m_p.drawText(QRect(pad, m_y + pad, labelWidth - 2 * pad, h - 2 * pad), flags, a);
+        m_p.drawText(QRect(labelWidth + pad, m_y + pad, m_width - labelWidth - 2 * pad, h - 2 * pad), flags, b);
+        m_y += h;
+    };
+    row(first, second, true);
+    for (const auto &[a, b] : rows)
+        row(a, b, false);
+    m_y += m_height / 60;
+}
+
+void PdfPageFlow::figure(const QString &caption, const QPixmap &pm)
+{
+    const QFont f = font(11, true);
+    const int captionHeight = heightOf(caption, f, m_width, Qt::TextWordWrap);
+    // As wide as the text, but never more than half a page tall, so two figures share a page.
+    int w = m_width, h = pm.width() > 0 ? w * pm.height() / pm.width() : 0;
+    if (h > m_height / 2) {
+        w = w * (m_height / 2) / h;
+        h = m_height / 2;
+    }
+    room(captionHeight * 3 / 2 + h);
+    m_y += m_y > 0 ? captionHeight / 2 : 0;
+    m_p.setFont(f);
+    m_p.drawText(QRect(0, m_y, m_width, captionHeight), Qt::TextWordWrap, caption);
+    m_y += captionHeight + captionHeight / 4;
+    m_p.drawPixmap(QRect((m_width - w) / 2, m_y, w, h), pm);
+    m_y += h + m_height / 60;
+}
+
+} // namespace radar::wizards
