@@ -106,7 +106,8 @@ removeDeb() {
   local left
   left=$(while read -r f; do [ -e "$chr$f" ] && echo "$f"; done < "$root/files" | grep -vxF -e "${conffiles:-/nonexistent}" || true)
   [ -z "$left" ] || fail "apt remove $name left: $left"
-  inRoot apt-get purge -y -q "$name" > /dev/null 2>&1 || fail "apt purge $name"
+  # dpkg, not apt: apt no longer knows a removed local .deb without conffiles.
+  inRoot dpkg --purge "$name" > /dev/null 2>&1 || fail "dpkg --purge $name"
   inRoot apt-get autoremove --purge -y -q > /dev/null 2>&1 || fail "apt autoremove"
   packages > "$root/removed"
   comm -3 "$root/before" "$root/removed" > "$root/differ"

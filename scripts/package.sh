@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the Debian packages into dist/ with CPack (cmake/RadarPackaging.cmake), dependencies
-# from what the binaries link (dpkg-shlibdeps). Not part of the default test run.
+# from what the binaries link (dpkg-shlibdeps); lintian checks each where it is installed. Not part
+# of the default test run; scripts/check-packages.sh installs them on a clean Debian 12.
 #   scripts/package.sh           dist/radar-workbench_<version>_<arch>.deb: workbench and every tool
 #   scripts/package.sh --armhf   dist/lambda-radard_<version>_armhf.deb: the module's server, tools
 #                                and systemd service (cross build: scripts/cross-armhf.sh)
@@ -50,6 +51,10 @@ make_package() {
   local deb
   deb=$(ls "$dir"/cpack/*.deb)
   cp "$deb" dist/
+  # Debian's own checks, where installed: an error fails the build, warnings are shown.
+  if command -v lintian >/dev/null 2>&1; then
+    lintian --fail-on error "dist/$(basename "$deb")" >&2 || { echo "package: lintian found errors" >&2; exit 1; }
+  fi
   echo "dist/$(basename "$deb")"
 }
 
