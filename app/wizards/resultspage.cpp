@@ -4,6 +4,8 @@
 #include "plotbuilders.h"
 #include "wizardcontext.h"
 
+#include "rangecalibration.h"
+
 #include <qcustomplot.h>
 
 #include <QFileDialog>
@@ -43,14 +45,22 @@ ResultsPage::ResultsPage(WizardContext *context, QWidget *parent) : QWizardPage(
     auto *pdf = new QPushButton(tr("Save PDF report..."));
     auto *json = new QPushButton(tr("Save JSON..."));
     auto *csv = new QPushButton(tr("Save CSV..."));
+    m_saveCalibration = new QPushButton(tr("Save calibration..."));
+    m_saveCalibration->setToolTip(tr("The fit measured = scale * true + offset as a range calibration file, "
+                                     "for Characterize > Load range calibration... and radar-map --range-calibration"));
+    m_saveCalibration->hide();
     buttons->addWidget(m_recording, 1);
     buttons->addWidget(pdf);
     buttons->addWidget(json);
     buttons->addWidget(csv);
+    buttons->addWidget(m_saveCalibration);
     layout->addLayout(buttons);
     connect(pdf, &QPushButton::clicked, this, [this] { exportWithDialog(tr("PDF (*.pdf)"), QStringLiteral(".pdf"), &ResultsPage::exportPdf); });
     connect(json, &QPushButton::clicked, this, [this] { exportWithDialog(tr("JSON (*.json)"), QStringLiteral(".json"), &ResultsPage::exportJson); });
     connect(csv, &QPushButton::clicked, this, [this] { exportWithDialog(tr("CSV (*.csv)"), QStringLiteral(".csv"), &ResultsPage::exportCsv); });
+    connect(m_saveCalibration, &QPushButton::clicked, this, [this] {
+        exportWithDialog(tr("Range calibration (*.json)"), QStringLiteral(".json"), &ResultsPage::exportCalibration);
+    });
 }
 
 void ResultsPage::initializePage()
@@ -92,6 +102,7 @@ void ResultsPage::build()
         addFigure(tr("Response image"), image);
         addFigure(tr("Estimated against true range"), est);
         addFigure(tr("Error histogram"), hist);
+        m_saveCalibration->setEnabled(r->fit.ok);
     } else if (auto *m = std::get_if<MaterialsReport>(&report)) {
         addFigure(tr("Transmittance and reflectivity"), charts::materialsBars(*m));
         QCustomPlot *spectra = plots::newPlot();
@@ -102,6 +113,7 @@ void ResultsPage::build()
         plots::visibilityLevels(levels, *v);
         addFigure(tr("Level against angle"), levels);
     }
+    m_saveCalibration->setVisible(std::holds_alternative<RangeReport>(report));
     auto *grid = static_cast<QGridLayout *>(m_grid->layout());
     const int cells = static_cast<int>(m_figures.size()) + 1;
     const int columns = cells <= 2 ? 2 : (cells == 4 ? 2 : 3);
@@ -138,6 +150,7 @@ bool ResultsPage::exportPdf(const QString &path, QString &error)
     if (m_context->runner)
         r.configJson = QString::fromStdString(m_context->runner->procedure()->info().configJson);
     r.recordingPath = m_context->recording->path();
+    r.outcome = m_outcome->text();
     r.rows = summaryRows(m_context->report());
     r.figures = m_figures;
     return writePdfReport(path, r, error);
@@ -171,6 +184,23 @@ bool ResultsPage::exportCsv(const QString &path, QString &error)
         return false;
     }
     return saveText(path, QByteArray::fromStdString(m_context->runner->procedure()->csv()), error);
+}
+
+bool ResultsPage::exportCalibration(const QString &path, QString &error)
+{
+    if (!m_context->runner) {
+        error = tr("nothing was measured");
+        return false;
+    }
+    const auto json = m_context->runner->procedure()->reportJson(m_context->recording->path().toStdString());
+    RangeCalibration calibration;
+    std::string why;
+    if (!rangeCalibrationFromReport(json, utcTimestampNow(), calibration, why) ||
+        !saveRangeCalibration(path.toStdString(), calibration, why)) {
+        error = QString::fromStdString(why);
+        return false;
+    }
+    return true;
 }
 
 void ResultsPage::exportWithDialog(const QString &filter, const QString &suffix, bool (ResultsPage::*write)(const QString &, QString &))

@@ -1,7 +1,8 @@
 #pragma once
 // The results page: the procedure's figures (QCustomPlot maps, images and histograms; Qt Charts
 // polar cross-sections and the materials' bars), the summary table, and the exports: the PDF
-// report, the JSON report (cli.md's keys) and the CSV of the raw per-step values.
+// report, the JSON report (cli.md's keys) and the CSV of the raw per-step values; after a range
+// run its fit as the range calibration the workbench and radar-map apply (rangecalibration.h).
 
 #include "reportpdf.h"
 
@@ -9,6 +10,7 @@
 
 class QGridLayout;
 class QLabel;
+class QPushButton;
 class QTableWidget;
 
 namespace radar::wizards {
@@ -25,6 +27,8 @@ public:
     bool exportPdf(const QString &path, QString &error);
     bool exportJson(const QString &path, QString &error);
     bool exportCsv(const QString &path, QString &error);
+    bool exportCalibration(const QString &path, QString &error);
+    QPushButton *calibrationButton() const { return m_saveCalibration; }
     const std::vector<std::pair<QString, QWidget *>> &figures() const { return m_figures; }
     QTableWidget *table() const { return m_table; }
 
@@ -38,6 +42,7 @@ private:
     QTableWidget *m_table;
     QLabel *m_recording;
     QLabel *m_outcome;
+    QPushButton *m_saveCalibration;
     std::vector<std::pair<QString, QWidget *>> m_figures;
 };
 
