@@ -1912,6 +1912,18 @@ Zadejte první řádek jeho souboru s tokenem:</translation>
         <translation>Hodnota</translation>
     </message>
     <message>
+        <source>%1 deg</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>%1 ± %2 deg</source>
+        <translation>%1 ± %2°</translation>
+    </message>
+    <message>
+        <source>%1 deg: %2 dB</source>
+        <translation>%1°: %2 dB</translation>
+    </message>
+    <message>
         <source>not determined</source>
         <translation>neurčeno</translation>
     </message>
@@ -1925,7 +1937,7 @@ Zadejte první řádek jeho souboru s tokenem:</translation>
     </message>
     <message>
         <source>: peak at</source>
-        <translation>: maximum v</translation>
+        <translation>: poloha maxima</translation>
     </message>
     <message>
         <source>: Gaussian fit width</source>
@@ -2018,6 +2030,22 @@ Zadejte první řádek jeho souboru s tokenem:</translation>
 </context>
 <context>
     <name>radar::wizards::CharacterizeWizard</name>
+    <message>
+        <source>&lt; &amp;Back</source>
+        <translation>&lt; &amp;Zpět</translation>
+    </message>
+    <message>
+        <source>&amp;Next &gt;</source>
+        <translation>&amp;Další &gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Finish</source>
+        <translation>&amp;Dokončit</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Zrušit</translation>
+    </message>
     <message>
         <source>Characterize: %1</source>
         <translation>Charakterizace: %1</translation>

@@ -20,6 +20,12 @@ CharacterizeWizard::CharacterizeWizard(ProcedureKind kind, client::RadarClient *
     setWizardStyle(QWizard::ModernStyle);
     setOption(QWizard::NoBackButtonOnLastPage);
     setOption(QWizard::NoCancelButtonOnLastPage);
+    // Our own words for QWizard's buttons: Qt's translations (qtbase_cs) are often not
+    // installed, and the Czech wizard ended in an English "Finish".
+    setButtonText(QWizard::BackButton, tr("< &Back"));
+    setButtonText(QWizard::NextButton, tr("&Next >"));
+    setButtonText(QWizard::FinishButton, tr("&Finish"));
+    setButtonText(QWizard::CancelButton, tr("Cancel"));
     m_intro = new IntroPage(m_context.get());
     m_check = new CheckPage(m_context.get());
     m_parameters = new ParametersPage(m_context.get());

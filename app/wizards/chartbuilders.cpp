@@ -91,7 +91,12 @@ QChartView *materialsBars(const characterization::MaterialsReport &report, QWidg
     x->append(names);
     x->setLabelsAngle(-90);
     auto *y = new QValueAxis;
-    y->setRange(std::floor(lo / 5.0) * 5.0 - 5.0, 0);
+    const double bottom = std::floor(lo / 5.0) * 5.0 - 5.0;
+    y->setRange(bottom, 0);
+    // Ticks on round values (the default five put them at -3.8, -7.5, -11.3 dB).
+    const double step = bottom <= -10.0 ? 5.0 : 2.5;
+    y->setTickCount(static_cast<int>(std::lround(-bottom / step)) + 1);
+    y->setLabelFormat(QStringLiteral("%.1f"));
     y->setTitleText(tr("dB"));
     chart->addAxis(x, Qt::AlignBottom);
     chart->addAxis(y, Qt::AlignLeft);

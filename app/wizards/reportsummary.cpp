@@ -21,20 +21,28 @@ QString num(double v, int decimals, const QString &unit)
     return QStringLiteral("%1 %2").arg(v, 0, 'f', decimals).arg(unit);
 }
 
+// Angles through tr(): "deg" in English, the degree sign where a language writes it (Czech).
+QString degrees(double v)
+{
+    if (!std::isfinite(v))
+        return tr("not determined");
+    return tr("%1 deg").arg(v, 0, 'f', 1);
+}
+
 void crossSection(SummaryRows &rows, const std::optional<CrossSection> &cs, const QString &name)
 {
     if (!cs || cs->anglesDeg.size() < 2) {
         rows.push_back({name, tr("not scanned")});
         return;
     }
-    rows.push_back({name + tr(": half-power width"), num(cs->widthDeg, 1, QStringLiteral("deg"))});
-    rows.push_back({name + tr(": peak at"), num(cs->peakDeg, 1, QStringLiteral("deg"))});
+    rows.push_back({name + tr(": half-power width"), degrees(cs->widthDeg)});
+    rows.push_back({name + tr(": peak at"), degrees(cs->peakDeg)});
     if (cs->fit.ok)
         rows.push_back({name + tr(": Gaussian fit width"),
-                        QStringLiteral("%1 ± %2 deg").arg(cs->fit.widthDeg, 0, 'f', 1).arg(cs->fit.widthStdDeg, 0, 'f', 1)});
+                        tr("%1 ± %2 deg").arg(cs->fit.widthDeg, 0, 'f', 1).arg(cs->fit.widthStdDeg, 0, 'f', 1)});
     QStringList lobes;
     for (const Sidelobe &s : cs->sidelobes)
-        lobes << QStringLiteral("%1 deg: %2 dB").arg(s.angleDeg, 0, 'f', 1).arg(s.levelDb, 0, 'f', 1);
+        lobes << tr("%1 deg: %2 dB").arg(s.angleDeg, 0, 'f', 1).arg(s.levelDb, 0, 'f', 1);
     rows.push_back({name + tr(": sidelobes"), lobes.isEmpty() ? tr("none") : lobes.join(QStringLiteral("; "))});
 }
 
@@ -92,7 +100,7 @@ void addRows(SummaryRows &rows, const VisibilityReport &r)
         rows.push_back({tr("Material"), QString::fromStdString(r.material)});
         rows.push_back({tr("Distance to the spot"), num(r.distanceM, 2, QStringLiteral("m"))});
         rows.push_back({tr("Angles measured"), QString::number(r.angles.size())});
-        rows.push_back({tr("Visibility angle (-3 dB, full)"), num(r.visibilityDeg, 1, QStringLiteral("deg"))});
+        rows.push_back({tr("Visibility angle (-3 dB, full)"), degrees(r.visibilityDeg)});
         rows.push_back({tr("Diffuse floor"), num(r.diffuseDb, 1, QStringLiteral("dB"))});
     }
 }

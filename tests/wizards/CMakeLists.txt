@@ -6,7 +6,12 @@ if(TARGET radar_wizards)
       qtinstrument_test.cpp
       ptuarrival_test.cpp
       reportlayout_test.cpp
+      czech_test.cpp
       wizard_test.cpp
       screenshots_test.cpp
     LIBS radar_wizards radar_driver radar_recording radar_test_qtsupport Qt6::Test)
+  # czech_test.cpp reads the workbench's Czech translation file.
+  if(TARGET radar-workbench_lrelease)
+    add_dependencies(wizards_tests radar-workbench_lrelease)
+  endif()
 endif()
