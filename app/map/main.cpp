@@ -42,6 +42,10 @@ bool evaluate(const mapapp::MapOptions &o, const mapping::MappingParams &params,
         return false;
     }
     mapping::QualityOptions q;
+    if (!mapping::reflectorsFromScene(scene, q.pointTargets, error)) {
+        std::cerr << "radar-map: " << o.scene << ": " << error << "\n";
+        return false;
+    }
     q.rangeMinM = params.rangeMinM;
     q.rangeMaxM = params.rangeMaxM;
     q.beamWidthDeg = params.beamWidthDeg;

@@ -125,6 +125,28 @@ bool groundTruthFromScene(const nlohmann::json &scene, GroundTruth &out, std::st
     return true;
 }
 
+bool reflectorsFromScene(const nlohmann::json &scene, std::vector<std::array<double, 2>> &out, std::string &error)
+{
+    std::vector<std::array<double, 2>> points;
+    if (scene.is_object() && scene.contains("reflectors")) {
+        if (!scene["reflectors"].is_array()) {
+            error = "reflectors: expected an array";
+            return false;
+        }
+        for (std::size_t i = 0; i < scene["reflectors"].size(); ++i) {
+            const auto &r = scene["reflectors"][i];
+            double x = 0, y = 0;
+            if (!r.is_object() || !point(r.value("position", nlohmann::json()), x, y)) {
+                error = "reflectors[" + std::to_string(i) + "].position: expected [x, y, z] in metres";
+                return false;
+            }
+            points.push_back({x, y});
+        }
+    }
+    out = std::move(points);
+    return true;
+}
+
 double distanceToTruth(const GroundTruth &truth, double x, double y)
 {
     double best = std::numeric_limits<double>::infinity();

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ using GroundTruth = std::vector<Surface>;
 // values of scene.md's built-in table or the scene's own "materials". On failure returns
 // false and `error` names the JSON path; `out` is untouched.
 bool groundTruthFromScene(const nlohmann::json &scene, GroundTruth &out, std::string &error);
+
+// The scene's fixed reflectors (x, y), true point scatterers for the map-quality evaluation
+// (movers are not: they pass). On failure returns false and `error` names the JSON path.
+bool reflectorsFromScene(const nlohmann::json &scene, std::vector<std::array<double, 2>> &out, std::string &error);
 
 // Distance from (x, y) to the nearest surface (infinity when there is none).
 double distanceToTruth(const GroundTruth &truth, double x, double y);

@@ -58,6 +58,14 @@ bool occupiedNear(const MapSnapshot &m, double x, double y, const QualityOptions
     return false;
 }
 
+bool nearTruth(const GroundTruth &truth, const QualityOptions &o, double x, double y)
+{
+    for (const auto &[px, py] : o.pointTargets)
+        if (std::hypot(x - px, y - py) <= o.toleranceM)
+            return true;
+    return distanceToTruth(truth, x, y) <= o.toleranceM;
+}
+
 } // namespace
 
 MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const std::vector<SensorPose> &drive,
@@ -68,7 +76,7 @@ MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const s
         for (int c = 0; c < map.width; ++c)
             if (map.occupancy[map.index(c, r)] > o.occupiedThresh) {
                 ++q.occupiedCells;
-                q.occupiedNearTruth += distanceToTruth(truth, map.cellCentreX(c), map.cellCentreY(r)) <= o.toleranceM;
+                q.occupiedNearTruth += nearTruth(truth, o, map.cellCentreX(c), map.cellCentreY(r));
             }
     std::vector<SensorPose> poses;
     const std::size_t stride = std::max<std::size_t>(1, (drive.size() + o.maxPoses - 1) / std::max(1, o.maxPoses));

@@ -8,6 +8,7 @@
 #include "groundtruth.h"
 #include "mapsnapshot.h"
 
+#include <array>
 #include <vector>
 
 namespace radar::mapping {
@@ -21,6 +22,10 @@ struct QualityOptions {
     double opaqueDb = -5.0;       // surfaces with lower transmittance block the line of sight
     double sampleStepM = 0.05;    // spacing of the surface points
     int maxPoses = 600;           // the drive is subsampled evenly to at most this many poses
+    // True point scatterers (a scene's reflectors, x and y): an occupied cell within the
+    // tolerance of one is a true cell, not a false one. They are not surfaces: recall counts
+    // surfaces only.
+    std::vector<std::array<double, 2>> pointTargets;
 };
 
 struct MapQuality {

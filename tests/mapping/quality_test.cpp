@@ -40,6 +40,44 @@ TEST(MapQuality, PerfectAndEmptyMaps)
     EXPECT_NEAR(q.precision, 20.0 / 21.0, 1e-12);
 }
 
+TEST(MapQuality, AReflectorMappedIsATrueCellNotAFalseOne)
+{
+    // A wall at x = 2 and a corner reflector at (1, 1.5): a map that shows both is all true. The
+    // reflector is not a surface, so recall (of the wall) does not change; before the scene's
+    // reflectors reached the evaluation the reflector's cell counted as false.
+    const GroundTruth truth = {wall(2.0, -1.0, 2.0, 1.0)};
+    MapSnapshot s;
+    s.resolution = 0.1;
+    s.originX = 0;
+    s.originY = -20;
+    s.width = 40;
+    s.height = 40;
+    s.occupancy.assign(s.cells(), 0.5f);
+    s.directions.assign(s.cells(), 1);
+    for (int row = 0; row < s.height; ++row)
+        s.occupancy[s.index(20, row)] = s.cellCentreY(row) > -1 && s.cellCentreY(row) < 1 ? 0.9f : 0.5f;
+    s.occupancy[s.index(10, 35)] = 0.9f; // the cell at (1.05, 1.55)
+    const std::vector<SensorPose> drive = {{0.0, 0.0, 1.0, 0.0}};
+    QualityOptions o;
+    const MapQuality without = evaluateMap(s, truth, drive, o);
+    o.pointTargets = {{1.0, 1.5}};
+    const MapQuality with = evaluateMap(s, truth, drive, o);
+    EXPECT_NEAR(without.precision, 20.0 / 21.0, 1e-12);
+    EXPECT_DOUBLE_EQ(with.precision, 1.0);
+    EXPECT_DOUBLE_EQ(with.recall, without.recall);
+
+    std::vector<std::array<double, 2>> points;
+    std::string error;
+    ASSERT_TRUE(reflectorsFromScene(nlohmann::json::parse(R"({"reflectors": [{"position": [13, 4.5, 0.6], "rcs_dbsm": 10}]})"),
+                                    points, error)) << error;
+    ASSERT_EQ(points.size(), 1u);
+    EXPECT_DOUBLE_EQ(points[0][0], 13.0);
+    EXPECT_DOUBLE_EQ(points[0][1], 4.5);
+    EXPECT_FALSE(reflectorsFromScene(nlohmann::json::parse(R"({"reflectors": [{"position": "here"}]})"), points, error));
+    EXPECT_NE(error.find("reflectors[0].position"), std::string::npos) << error;
+    EXPECT_EQ(points.size(), 1u); // unchanged
+}
+
 TEST(MapQuality, OpaqueWallsHideWhatIsBehindThem)
 {
     const GroundTruth truth = {wall(2.0, -3.0, 2.0, 3.0), wall(4.0, -3.0, 4.0, 3.0)};
