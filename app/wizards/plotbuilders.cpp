@@ -83,6 +83,15 @@ QCPGraph *line(QCustomPlot *plot, const QVector<double> &x, const QVector<double
     return g;
 }
 
+// A dashed guide through two points (the -3 dB level, the ideal estimate, a marked range).
+void dashedLine(QCustomPlot *plot, QPointF a, QPointF b, const QColor &c = Qt::gray)
+{
+    auto *guide = new QCPItemStraightLine(plot);
+    guide->point1->setCoords(a);
+    guide->point2->setCoords(b);
+    guide->setPen(QPen(c, 1, Qt::DashLine));
+}
+
 void showLegend(QCustomPlot *plot)
 {
     plot->legend->setVisible(true);
@@ -130,10 +139,7 @@ void crossSections(QCustomPlot *plot, const BeamReport &report)
                  QVector<double>((*cs)->levelsDb.begin(), (*cs)->levelsDb.end()), color(i), name);
         ++i;
     }
-    auto *half = new QCPItemStraightLine(plot);
-    half->point1->setCoords(0, -3);
-    half->point2->setCoords(1, -3);
-    half->setPen(QPen(Qt::gray, 1, Qt::DashLine));
+    dashedLine(plot, {0, -3}, {1, -3});
     plot->xAxis->setLabel(tr("angle (deg)"));
     plot->yAxis->setLabel(tr("level (dB re max)"));
     plot->rescaleAxes();
@@ -189,10 +195,7 @@ void rangeEstimates(QCustomPlot *plot, const RangeReport &report)
     QCPGraph *gr = line(plot, t.mid(0, r.size()), r, color(0), tr("refined"));
     gr->setLineStyle(QCPGraph::lsNone);
     gr->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, color(0), 3));
-    auto *ideal = new QCPItemStraightLine(plot);
-    ideal->point1->setCoords(0, 0);
-    ideal->point2->setCoords(1, 1);
-    ideal->setPen(QPen(Qt::gray, 1, Qt::DashLine));
+    dashedLine(plot, {0, 0}, {1, 1});
     plot->xAxis->setLabel(tr("true range (m)"));
     plot->yAxis->setLabel(tr("estimated range (m)"));
     plot->rescaleAxes();
@@ -260,12 +263,8 @@ void materialsSpectra(QCustomPlot *plot, const MaterialsReport &report)
             ->setPen(QPen(color(static_cast<int>(i)), 1.1));
     }
     plot->rescaleAxes();
-    for (double at : {report.sampleM, report.reflectorM}) {
-        auto *mark = new QCPItemStraightLine(plot);
-        mark->point1->setCoords(at, 0);
-        mark->point2->setCoords(at, 1);
-        mark->setPen(QPen(Qt::darkGray, 1, Qt::DashLine));
-    }
+    for (double at : {report.sampleM, report.reflectorM})
+        dashedLine(plot, {at, 0}, {at, 1}, Qt::darkGray);
     plot->xAxis->setLabel(tr("range (m)"));
     plot->yAxis->setLabel(tr("level (dBFS)"));
     plot->xAxis->setRange(0, std::max(1.0, report.reflectorM * 1.6));
@@ -289,10 +288,7 @@ void visibilityLevels(QCustomPlot *plot, const VisibilityReport &report)
     }
     QCPGraph *g = line(plot, a, l, color(0), tr("level"));
     g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, 4));
-    auto *half = new QCPItemStraightLine(plot);
-    half->point1->setCoords(0, -3);
-    half->point2->setCoords(1, -3);
-    half->setPen(QPen(Qt::gray, 1, Qt::DashLine));
+    dashedLine(plot, {0, -3}, {1, -3});
     plot->xAxis->setLabel(tr("incidence angle (deg)"));
     plot->yAxis->setLabel(tr("level (dB re max)"));
     plot->rescaleAxes();
