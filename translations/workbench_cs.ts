@@ -481,6 +481,17 @@
     </message>
 </context>
 <context>
+    <name>radar::widgets::MapLegend</name>
+    <message>
+        <source>Legend ▴</source>
+        <translation>Legenda ▴</translation>
+    </message>
+    <message>
+        <source>Legend ▾</source>
+        <translation>Legenda ▾</translation>
+    </message>
+</context>
+<context>
     <name>radar::widgets::MapView</name>
     <message>
         <source>Occupancy</source>
@@ -1600,6 +1611,37 @@
     </message>
 </context>
 <context>
+    <name>radar::workbench::RangeCalibrationControl</name>
+    <message>
+        <source>The range calibration of the last session is not applied: %1</source>
+        <translation>Kalibrace vzdálenosti z minulého sezení se nepoužije: %1</translation>
+    </message>
+    <message>
+        <source>Load range &amp;calibration...</source>
+        <translation>Načíst &amp;kalibraci vzdálenosti...</translation>
+    </message>
+    <message>
+        <source>C&amp;lear range calibration</source>
+        <translation>&amp;Zrušit kalibraci vzdálenosti</translation>
+    </message>
+    <message>
+        <source>Range calibration: scale %1, offset %2 m</source>
+        <translation>Kalibrace vzdálenosti: měřítko %1, posun %2 m</translation>
+    </message>
+    <message>
+        <source>Target ranges are corrected with %1 (%2, measured %3 on %4); spectra stay raw.</source>
+        <translation>Vzdálenosti cílů se opravují podle %1 (%2, změřeno %3 na %4); spektra zůstávají nezměněná.</translation>
+    </message>
+    <message>
+        <source>Load range calibration</source>
+        <translation>Načíst kalibraci vzdálenosti</translation>
+    </message>
+    <message>
+        <source>Range calibration (*.json)</source>
+        <translation>Kalibrace vzdálenosti (*.json)</translation>
+    </message>
+</context>
+<context>
     <name>radar::workbench::Recording</name>
     <message>
         <source>A recording is already running; stop it first</source>
@@ -1904,14 +1946,6 @@ Zadejte první řádek jeho souboru s tokenem:</translation>
         <translation>Konfigurace (CONFigure:ALL?)</translation>
     </message>
     <message>
-        <source>Figure</source>
-        <translation>Údaj</translation>
-    </message>
-    <message>
-        <source>Value</source>
-        <translation>Hodnota</translation>
-    </message>
-    <message>
         <source>%1 deg</source>
         <translation>%1°</translation>
     </message>
@@ -1922,6 +1956,14 @@ Zadejte první řádek jeho souboru s tokenem:</translation>
     <message>
         <source>%1 deg: %2 dB</source>
         <translation>%1°: %2 dB</translation>
+    </message>
+    <message>
+        <source>Figure</source>
+        <translation>Údaj</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Hodnota</translation>
     </message>
     <message>
         <source>not determined</source>
@@ -2413,6 +2455,18 @@ Zadejte první řádek jeho souboru s tokenem:</translation>
     <message>
         <source>Save CSV...</source>
         <translation>Uložit CSV...</translation>
+    </message>
+    <message>
+        <source>Save calibration...</source>
+        <translation>Uložit kalibraci...</translation>
+    </message>
+    <message>
+        <source>The fit measured = scale * true + offset as a range calibration file, for Characterize &gt; Load range calibration... and radar-map --range-calibration</source>
+        <translation>Proložení naměřená = měřítko * skutečná + posun jako soubor kalibrace vzdálenosti, pro Charakterizace &gt; Načíst kalibraci vzdálenosti... a radar-map --range-calibration</translation>
+    </message>
+    <message>
+        <source>Range calibration (*.json)</source>
+        <translation>Kalibrace vzdálenosti (*.json)</translation>
     </message>
     <message>
         <source>PDF (*.pdf)</source>

@@ -8,6 +8,7 @@ if(TARGET radar_wizards)
       reportlayout_test.cpp
       czech_test.cpp
       wizard_test.cpp
+      rangecalibration_test.cpp
       screenshots_test.cpp
     LIBS radar_wizards radar_driver radar_recording radar_test_qtsupport Qt6::Test)
   # czech_test.cpp reads the workbench's Czech translation file.
