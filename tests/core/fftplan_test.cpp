@@ -3,6 +3,7 @@
 #include "ifprocessor.h"
 #include "synthetictone.h"
 
+#include <fftw3.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -53,7 +54,9 @@ TEST(FftPlan, ConcurrentPlanningAndExecutionGiveTheSameSpectra)
 TEST(FftPlan, BuffersHaveFftwAlignmentAndZeroedContents)
 {
     FftBuffer<float> b(333);
-    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(b.data()) % 16, 0u);
+    // FFTW's own rule, not a fixed 16 bytes: a build without SIMD (Debian armhf) needs none,
+    // and its fftwf_malloc gives what malloc gives (8 bytes there).
+    EXPECT_EQ(fftwf_alignment_of(b.data()), 0);
     for (std::size_t i = 0; i < b.size(); ++i)
         ASSERT_EQ(b[i], 0.0f);
 }
