@@ -262,16 +262,21 @@ bool FocusedMapper::shadowed(const BeamShape &beam, double rangeM, std::initiali
     const double res = m_grid.resolution();
     const double end = rangeM - m_params.focusShadowMarginM;
     const float *L = m_grid.occupancy().data();
+    // The line of sight and the lines focusShadowWidthCells cells beside it: a wall seen at a
+    // grazing angle is mapped in dashes, and a single line slips through their gaps.
+    const int half = m_params.focusShadowWidthCells;
     for (double a : bearings) {
         const double ux = std::cos(beam.headingRad + a), uy = std::sin(beam.headingRad + a);
         bool blocked = false;
         for (double d = m_params.rangeMinM; d < end && !blocked; d += 0.5 * res) {
-            const int cx = static_cast<int>(std::floor((beam.sx + d * ux) / res));
-            const int cy = static_cast<int>(std::floor((beam.sy + d * uy) / res));
-            if (cx < m_grid.originX() || cy < m_grid.originY() || cx >= m_grid.originX() + m_grid.width()
-                || cy >= m_grid.originY() + m_grid.height())
-                continue;
-            blocked = L[m_grid.index(cx, cy)] > lim;
+            for (int k = -half; k <= half && !blocked; ++k) {
+                const int cx = static_cast<int>(std::floor((beam.sx + d * ux - k * res * uy) / res));
+                const int cy = static_cast<int>(std::floor((beam.sy + d * uy + k * res * ux) / res));
+                if (cx < m_grid.originX() || cy < m_grid.originY() || cx >= m_grid.originX() + m_grid.width()
+                    || cy >= m_grid.originY() + m_grid.height())
+                    continue;
+                blocked = L[m_grid.index(cx, cy)] > lim;
+            }
         }
         if (!blocked)
             return false;

@@ -105,7 +105,7 @@ void expectFileRefused(const std::string &text, const std::string &start)
     std::string error;
     EXPECT_FALSE(loadParamsFile(path, p, error)) << text.substr(0, 60);
     EXPECT_EQ(error.rfind(path + ": " + start, 0), 0u) << error.substr(0, 300);
-    EXPECT_LT(error.size(), 1000u);
+    EXPECT_LT(error.size(), 1500u); // an unknown key lists the allowed ones, which grow with the parameters
     EXPECT_DOUBLE_EQ(p.thresholdDb, 7.25);
     std::remove(path.c_str());
 }
