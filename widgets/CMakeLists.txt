@@ -13,8 +13,10 @@ add_library(radar_widgets STATIC
   connectionpanel.cpp
   devicespanel.cpp
   fielderrortext.cpp
+  flowlayout.cpp
   livedata.cpp
   mapcolors.cpp
+  maplegend.cpp
   mappainter.cpp
   maptilecache.cpp
   mapview.cpp

@@ -1,5 +1,7 @@
 #include "devicespanel.h"
 
+#include "compassheading.h"
+
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGridLayout>
@@ -134,7 +136,7 @@ QWidget *DevicesPanel::buildStage()
 void DevicesPanel::showFrame(const Frame &f)
 {
     QString pose = f.pose.known() ? tr("x %1 m, y %2 m, z %3 m, heading %4 deg")
-                                        .arg(num(f.pose.x), num(f.pose.y), num(f.pose.z), num(f.pose.headingDeg, 1))
+                                        .arg(num(f.pose.x), num(f.pose.y), num(f.pose.z), num(compassHeadingDeg(f.pose.headingDeg), 1))
                                   : tr("pose unknown");
     m_pose->setText(pose + QLatin1Char('\n') + tr("pan %1 deg, tilt %2 deg, sweeper %3 deg")
                                                    .arg(num(f.panDeg, 1), num(f.tiltDeg, 1), num(f.sweeperDeg, 1)));

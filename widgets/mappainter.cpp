@@ -209,20 +209,13 @@ void MapPainter::paintScaleBar()
     m_p.drawText(QRectF(a.x(), a.y() - fm.height() - 6, px, fm.height()), Qt::AlignCenter, text);
 }
 
-void MapPainter::paintLegend()
+std::vector<MapPainter::LegendRow> MapPainter::legendRows(const MapViewModel &model, const MapViewport &view)
 {
-    const MapColors &lut = MapColors::instance();
-    const QFontMetrics fm(m_p.font());
-    const int row = fm.height() + 6, swatch = 64, pad = 8;
-    struct Entry {
-        MapLayer layer;
-        QString text;
-    };
-    std::vector<Entry> rows;
-    const int bins = m_model.tiles().directionBins();
-    const bool arrows = normalStep(m_model.tiles().resolution() * m_view.scale()) > 0;
+    std::vector<LegendRow> rows;
+    const int bins = model.tiles().directionBins();
+    const bool arrows = normalStep(model.tiles().resolution() * view.scale()) > 0;
     for (MapLayer l : kAllMapLayers) {
-        if (!m_model.isLayerVisible(l) || !m_model.layerAvailable(l))
+        if (!model.isLayerVisible(l) || !model.layerAvailable(l))
             continue;
         switch (l) {
         case MapLayer::Occupancy: rows.push_back({l, tr("free - occupied, grey unknown")}); break;
@@ -232,22 +225,43 @@ void MapPainter::paintLegend()
         case MapLayer::Trajectory: rows.push_back({l, tr("trajectory")}); break;
         case MapLayer::Robot: rows.push_back({l, tr("robot and sensor cone")}); break;
         case MapLayer::Targets: rows.push_back({l, tr("targets of the last frame")}); break;
-        case MapLayer::Grid: rows.push_back({l, tr("grid %1").arg(lengthText(niceStep(m_view.scale(), 60)))}); break;
+        case MapLayer::Grid: rows.push_back({l, tr("grid %1").arg(lengthText(niceStep(view.scale(), 60)))}); break;
         }
     }
+    return rows;
+}
+
+MapLegend::Layout MapPainter::legendLayout(const MapViewModel &model, const MapViewport &view, const QFont &viewFont)
+{
+    std::vector<QString> texts;
+    for (const LegendRow &r : legendRows(model, view))
+        texts.push_back(r.text);
+    return MapLegend::layout(texts, view.size(), MapLegend::font(viewFont), model.legendMode());
+}
+
+void MapPainter::paintLegend()
+{
+    const std::vector<LegendRow> rows = legendRows(m_model, m_view);
     if (rows.empty())
         return;
-    int textW = 0;
-    for (const Entry &e : rows)
-        textW = std::max(textW, fm.horizontalAdvance(e.text));
-    const double w = pad * 3 + swatch + textW, h = pad * 2 + row * double(rows.size());
-    const QRectF box(m_view.size().width() - w - 10, 10, w, h);
+    const MapColors &lut = MapColors::instance();
+    const QFont viewFont = m_p.font();
+    const MapLegend::Layout l = legendLayout(m_model, m_view, viewFont);
+    m_p.setFont(MapLegend::font(viewFont));
     m_p.setRenderHint(QPainter::Antialiasing, false);
     m_p.setPen(QPen(QColor(0, 0, 0, 120), 1));
     m_p.setBrush(QColor(255, 255, 255, 215));
-    m_p.drawRect(box);
-    double y = box.top() + pad;
-    for (const Entry &e : rows) {
+    m_p.drawRect(l.box);
+    m_p.setPen(Qt::black);
+    m_p.drawText(l.button.adjusted(l.pad, 0, -l.pad, 0), Qt::AlignVCenter | Qt::AlignLeft, MapLegend::title(l.open));
+    if (!l.open) {
+        m_p.setFont(viewFont);
+        return;
+    }
+    const double pad = l.pad, swatch = l.swatch, row = l.rowHeight, textW = l.textWidth;
+    const QRectF box = l.box;
+    double y = l.firstRowTop;
+    for (const LegendRow &e : rows) {
         const QRectF sw(box.left() + pad, y + 3, swatch, row - 6);
         auto ramp = [&](auto colourAt) {
             for (int i = 0; i < swatch; ++i)
@@ -297,6 +311,7 @@ void MapPainter::paintLegend()
         m_p.drawText(QRectF(sw.right() + pad, y, textW + 2, row), Qt::AlignVCenter | Qt::AlignLeft, e.text);
         y += row;
     }
+    m_p.setFont(viewFont);
 }
 
 } // namespace radar::widgets

@@ -3,8 +3,13 @@
 // trail, targets, robot and cone, the scale bar and a legend of the visible layers. No state of
 // its own; everything it draws is decided by MapViewModel and MapViewport.
 
+#include "maplayer.h"
+#include "maplegend.h"
+
 #include <QCoreApplication>
 #include <QPainter>
+
+#include <vector>
 
 namespace radar::widgets {
 
@@ -23,6 +28,14 @@ public:
     static QString lengthText(double metres);
     // Cells per normal arrow at this scale (0: too far out to draw arrows).
     static int normalStep(double pixelsPerCell);
+
+    struct LegendRow {
+        MapLayer layer;
+        QString text;
+    };
+    // The legend's rows for the visible layers, and where the legend goes in the view.
+    static std::vector<LegendRow> legendRows(const MapViewModel &model, const MapViewport &view);
+    static MapLegend::Layout legendLayout(const MapViewModel &model, const MapViewport &view, const QFont &viewFont);
 
 private:
     void paintRaster();

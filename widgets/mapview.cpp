@@ -123,7 +123,10 @@ void MapView::refresh()
 {
     if (m_model->poll()) {
         m_dirty = true;
-        if (!m_fitted && m_model->hasMap()) {
+        // Until the user zooms or pans, the growing map stays whole in view (a drive's first
+        // frames would otherwise fix the zoom on a few metres).
+        const QRectF content = m_model->hasMap() ? m_model->contentRect() : QRectF();
+        if (!m_userView && !m_follow && !content.isEmpty() && content != m_fittedRect) {
             m_fitted = true;
             fitToMap();
         }
@@ -141,6 +144,8 @@ void MapView::fitToMap()
     const QRectF r = m_model->contentRect();
     if (!r.isEmpty())
         m_viewport->fit(r);
+    m_fittedRect = r;
+    m_userView = false; // F (fit) hands the view back to the automatic fit
     viewChanged();
 }
 
@@ -227,7 +232,7 @@ void MapView::resizeEvent(QResizeEvent *event)
 {
     QWidget::resizeEvent(event);
     m_viewport->setSize(size());
-    if (!m_fitted || !m_model->hasMap())
+    if (!m_fitted || !m_model->hasMap() || (!m_userView && !m_follow))
         fitToMap();
     m_dirty = true;
 }
@@ -238,6 +243,7 @@ void MapView::mouseMoveEvent(QMouseEvent *event)
     if (m_dragging) {
         m_viewport->panBy(m_mouse - m_dragLast);
         m_dragLast = m_mouse;
+        m_userView = true;
         setFollowRobot(false); // the user took over
         viewChanged();
         return;
@@ -245,10 +251,22 @@ void MapView::mouseMoveEvent(QMouseEvent *event)
     updateReadout();
 }
 
+MapLegend::Layout MapView::legendLayout() const
+{
+    return MapPainter::legendLayout(*m_model, *m_viewport, font());
+}
+
 void MapView::mousePressEvent(QMouseEvent *event)
 {
     if (event->button() != Qt::LeftButton)
         return QWidget::mousePressEvent(event);
+    const MapLegend::Layout legend = legendLayout();
+    if (legend.button.contains(event->position())) {
+        m_model->setLegendMode(MapLegend::toggled(legend.open));
+        m_dirty = true;
+        update();
+        return;
+    }
     m_dragging = true;
     m_dragLast = event->position();
     setCursor(Qt::ClosedHandCursor);
@@ -262,7 +280,13 @@ void MapView::mouseReleaseEvent(QMouseEvent *event)
     }
 }
 
-void MapView::mouseDoubleClickEvent(QMouseEvent *) { setFollowRobot(!m_follow); }
+void MapView::mouseDoubleClickEvent(QMouseEvent *event)
+{
+    // A quick second click on the legend's button is a click on it, not "follow the robot".
+    if (legendLayout().button.contains(event->position()))
+        return mousePressEvent(event);
+    setFollowRobot(!m_follow);
+}
 
 void MapView::wheelEvent(QWheelEvent *event)
 {
@@ -273,6 +297,7 @@ void MapView::wheelEvent(QWheelEvent *event)
     // Following the robot keeps it centred, so zoom around the centre then.
     const QPointF at = m_follow ? QPointF(width() / 2.0, height() / 2.0) : m_mouse;
     m_viewport->zoomAt(at, std::pow(kWheelStep, units));
+    m_userView = true;
     viewChanged();
     event->accept();
 }
@@ -282,8 +307,8 @@ void MapView::keyPressEvent(QKeyEvent *event)
     const QPointF centre(width() / 2.0, height() / 2.0);
     switch (event->key()) {
     case Qt::Key_F: fitToMap(); break;
-    case Qt::Key_Plus: case Qt::Key_Equal: m_viewport->zoomAt(centre, 1.25); viewChanged(); break;
-    case Qt::Key_Minus: m_viewport->zoomAt(centre, 0.8); viewChanged(); break;
+    case Qt::Key_Plus: case Qt::Key_Equal: m_viewport->zoomAt(centre, 1.25); m_userView = true; viewChanged(); break;
+    case Qt::Key_Minus: m_viewport->zoomAt(centre, 0.8); m_userView = true; viewChanged(); break;
     case Qt::Key_R: setFollowRobot(!m_follow); break;
     default: QWidget::keyPressEvent(event);
     }

@@ -20,6 +20,7 @@
 // Exports: exportViewPng (what is on screen), exportRosMap / exportColourPng (radar-map's files).
 
 #include "maplayer.h"
+#include "maplegend.h"
 #include "mapreadout.h"
 
 #include <QTimer>
@@ -58,8 +59,14 @@ public:
     MapLayers layers() const;
     static QString layerName(MapLayer layer); // translated
 
+    // The legend's place in the view now: its button, and the whole legend (open or folded).
+    MapLegend::Layout legendLayout() const;
+
     void setFollowRobot(bool follow);
     bool followRobot() const { return m_follow; }
+    // True once the user zoomed or panned; until then (and again after fitToMap()) the view
+    // fits the growing map.
+    bool userMovedView() const { return m_userView; }
     void setAutoRefresh(bool on);
 
     // Readout at a widget position (invalid outside the map) and as one translated line.
@@ -107,6 +114,8 @@ private:
     QTimer m_timer;
     bool m_follow = false;
     bool m_fitted = false; // fit once when the first map content arrives
+    bool m_userView = false; // the user zoomed or panned: the map no longer fits itself
+    QRectF m_fittedRect;     // the content the view was last fitted to
     bool m_dirty = true;
     bool m_dragging = false;
     QPointF m_dragLast;

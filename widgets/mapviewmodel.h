@@ -5,6 +5,7 @@
 // its cells) and the new poses.
 
 #include "maplayer.h"
+#include "maplegend.h"
 #include "mapreadout.h"
 #include "maptilecache.h"
 
@@ -44,6 +45,10 @@ public:
     // p_min and normals exist in the thesis algorithm's maps only.
     bool layerAvailable(MapLayer layer) const;
 
+    // Open, folded, or by the view's size (MapLegend).
+    void setLegendMode(MapLegend::Mode mode) { m_legendMode = mode; }
+    MapLegend::Mode legendMode() const { return m_legendMode; }
+
     void setRobot(const MapRobot &robot) { m_robot = robot; }
     // The host's robot, or else the last integrated pose (its heading is the boresight).
     MapRobot robot() const;
@@ -67,6 +72,7 @@ private:
     std::uint64_t m_version = 0;
     std::size_t m_lastTiles = 0;
     MapLayers m_layers;
+    MapLegend::Mode m_legendMode = MapLegend::Mode::Auto;
     MapRobot m_robot;
     mapping::SensorPose m_lastPose;
     bool m_havePose = false;

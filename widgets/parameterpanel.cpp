@@ -1,5 +1,7 @@
 #include "parameterpanel.h"
 
+#include "flowlayout.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -70,6 +72,9 @@ ParameterPanel::ParameterPanel(QWidget *parent)
     m_answer->setWordWrap(true);
     layout->addWidget(m_answer);
     layout->addStretch(1);
+    // In a narrow dock (a small screen) a field goes below its label instead of widening it.
+    for (QFormLayout *form : findChildren<QFormLayout *>())
+        form->setRowWrapPolicy(QFormLayout::WrapLongRows);
 
     connect(m_apply, &QPushButton::clicked, this, [this] {
         if (!applyEnabled())
@@ -219,7 +224,7 @@ QWidget *ParameterPanel::buildDetector()
             m_model.edit([on](RadarConfig &c) { c.detector.bandOnly = on; });
     });
     m_fields.insert("band_only", m_bandOnly);
-    form->addRow(QString(), m_bandOnly);
+    form->addRow(m_bandOnly); // the whole row: its text is long
     return group;
 }
 
@@ -258,13 +263,13 @@ QWidget *ParameterPanel::buildPresets()
     auto *rows = new QVBoxLayout(box);
     rows->setContentsMargins(0, 0, 0, 0);
     auto *top = new QHBoxLayout;
-    auto *row = new QHBoxLayout;
+    auto *row = new FlowLayout(4); // wraps in a narrow dock instead of widening it
     rows->addLayout(top);
     rows->addLayout(row);
     m_presetBox = new QComboBox(box);
     m_presetBox->setToolTip(tr("Presets: built-in ones first, then yours"));
     m_presetBox->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-    m_presetBox->setMinimumContentsLength(12);
+    m_presetBox->setMinimumContentsLength(10);
     auto *load = new QPushButton(tr("Load"), box);
     auto *save = new QPushButton(tr("Save..."), box);
     auto *import = new QPushButton(tr("Import..."), box);
@@ -276,7 +281,6 @@ QWidget *ParameterPanel::buildPresets()
     top->addWidget(new QLabel(tr("Preset"), box));
     top->addWidget(m_presetBox, 1);
     top->addWidget(load);
-    row->addStretch(1);
     row->addWidget(save);
     row->addWidget(import);
     row->addWidget(exportButton);

@@ -1,5 +1,6 @@
 #include "profileview.h"
 
+#include "flowlayout.h"
 #include "livedata.h"
 
 #include <QCheckBox>
@@ -50,30 +51,31 @@ ProfileView::ProfileView(LiveData *data, QWidget *parent)
     auto *resetHolds = new QPushButton(tr("Reset holds"), this);
     m_average->setChecked(true);
 
-    // Two rows, so the plots do not force a wide window.
-    auto *controls = new QVBoxLayout;
-    auto *traces = new QHBoxLayout;
-    auto *levels = new QHBoxLayout;
-    controls->addLayout(traces);
-    controls->addLayout(levels);
-    traces->addWidget(m_average);
-    traces->addWidget(m_tau);
-    traces->addWidget(m_peak);
-    traces->addWidget(m_decay);
-    traces->addWidget(m_min);
-    traces->addWidget(resetHolds);
-    traces->addStretch(1);
-    levels->addWidget(m_scale);
-    levels->addWidget(new QLabel(tr("Ref"), this));
-    levels->addWidget(m_reference);
-    levels->addWidget(new QLabel(tr("Range"), this));
-    levels->addWidget(m_dynamicRange);
-    levels->addStretch(1);
+    // One flow of controls: one row where there is room, wrapped on a narrow screen, so the
+    // plots never force a wide window.
+    auto *controls = new FlowLayout(4);
+    const auto addPair = [&](QWidget *a, QWidget *b) {
+        auto *pair = new QWidget(this);
+        auto *row = new QHBoxLayout(pair);
+        row->setContentsMargins(0, 0, 0, 0);
+        row->setSpacing(2);
+        row->addWidget(a);
+        row->addWidget(b);
+        controls->addWidget(pair);
+    };
+    addPair(m_average, m_tau);
+    addPair(m_peak, m_decay);
+    controls->addWidget(m_min);
+    controls->addWidget(resetHolds);
+    controls->addWidget(m_scale);
+    addPair(new QLabel(tr("Ref"), this), m_reference);
+    addPair(new QLabel(tr("Range"), this), m_dynamicRange);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addLayout(controls);
     layout->addWidget(m_plot, 1);
     layout->addWidget(m_readout);
+    m_readout->setWordWrap(true);
     m_readout->setText(tr("Move the mouse over the plot for a readout; A/B set markers, R resets the view."));
 
     for (auto *box : {m_average, m_peak, m_min})

@@ -1,5 +1,7 @@
 #include "waterfallview.h"
 
+#include "flowlayout.h"
+
 #include "livedata.h"
 #include "waterfallwidget.h"
 
@@ -45,20 +47,26 @@ WaterfallView::WaterfallView(LiveData *data, QWidget *parent)
     m_pause->setCheckable(true);
     m_pause->setToolTip(tr("Freeze the waterfall (frames are still counted and processed)"));
 
-    auto *controls = new QHBoxLayout;
+    // Wrapped on a narrow screen (FlowLayout), "from ... to ..." kept together.
+    auto *controls = new FlowLayout(4);
     controls->addWidget(m_colorMap);
     controls->addWidget(m_shared);
-    controls->addWidget(m_low);
-    controls->addWidget(new QLabel(tr("to"), this));
-    controls->addWidget(m_high);
+    auto *range = new QWidget(this);
+    auto *rangeRow = new QHBoxLayout(range);
+    rangeRow->setContentsMargins(0, 0, 0, 0);
+    rangeRow->setSpacing(2);
+    rangeRow->addWidget(m_low);
+    rangeRow->addWidget(new QLabel(tr("to"), this));
+    rangeRow->addWidget(m_high);
+    controls->addWidget(range);
     controls->addWidget(m_history);
     controls->addWidget(m_pause);
-    controls->addStretch(1);
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addLayout(controls);
     layout->addWidget(m_widget, 1);
     layout->addWidget(m_readout);
+    m_readout->setWordWrap(true);
     m_readout->setText(tr("Move the mouse over the waterfall for range, time and level."));
 
     connect(m_colorMap, &QComboBox::currentIndexChanged, this,

@@ -4,6 +4,7 @@
 #include "mapparamsdialog.h"
 #include "session.h"
 
+#include "compassheading.h"
 #include "livedata.h"
 #include "mapview.h"
 
@@ -29,13 +30,6 @@ QList<mapping::Algorithm> knownAlgorithms()
         if (auto a = mapping::parseAlgorithm(name))
             out << *a;
     return out;
-}
-
-// A trajectory's heading keeps turning past 360 (a drive of loops reads 450); people read 0-360.
-double compassHeadingDeg(double deg)
-{
-    const double h = std::fmod(deg, 360.0);
-    return h < 0 ? h + 360.0 : h;
 }
 
 QString algorithmLabel(mapping::Algorithm a)
@@ -97,17 +91,30 @@ void MapDock::buildControls()
     m_counts = new QLabel(this);
     m_counts->setWordWrap(true);
 
+    // Three columns: the dock stays usable at a third of a 1280-pixel screen.
+    grid->setContentsMargins(0, 0, 0, 0);
+    grid->setHorizontalSpacing(4);
+    grid->setVerticalSpacing(2);
     grid->addWidget(m_startDrive, 0, 0);
     grid->addWidget(m_stopDrive, 0, 1);
-    grid->addWidget(m_pause, 0, 2);
-    grid->addWidget(m_reset, 0, 3);
-    grid->addWidget(m_algorithm, 1, 0, 1, 2);
-    grid->addWidget(m_params, 1, 2);
-    grid->addWidget(m_remap, 1, 3);
-    grid->addWidget(m_progress, 2, 0, 1, 4);
-    grid->addWidget(m_health, 3, 0, 1, 4);
-    grid->addWidget(m_pose, 4, 0, 1, 4);
-    grid->addWidget(m_counts, 5, 0, 1, 4);
+    grid->addWidget(m_reset, 0, 2);
+    grid->addWidget(m_algorithm, 1, 0);
+    grid->addWidget(m_params, 1, 1);
+    grid->addWidget(m_remap, 1, 2);
+    grid->addWidget(m_pause, 2, 0);
+    grid->addWidget(m_progress, 2, 1, 1, 2);
+    grid->addWidget(m_health, 3, 0, 1, 3);
+    grid->addWidget(m_pose, 4, 0, 1, 3);
+    grid->addWidget(m_counts, 5, 0, 1, 3);
+    for (int c = 0; c < 3; ++c)
+        grid->setColumnStretch(c, 1);
+    // Long texts wrap instead of widening the dock.
+    for (QLabel *l : {m_health, m_pose, m_counts})
+        l->setWordWrap(true);
+    for (QWidget *w : std::initializer_list<QWidget *>{m_startDrive, m_stopDrive, m_reset, m_algorithm, m_params, m_remap})
+        w->setMinimumWidth(0);
+    m_algorithm->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_algorithm->setMinimumContentsLength(8);
     static_cast<QVBoxLayout *>(layout())->addLayout(grid);
 
     connect(m_startDrive, &QPushButton::clicked, this, [this] { m_session->setDrive(true); });
@@ -191,7 +198,7 @@ void MapDock::refresh()
         const Pose &p = h.lastPose();
         const QLocale l;
         m_pose->setText(tr("x %1 m, y %2 m, heading %3°, sweeper %4°, pan %5°")
-                            .arg(l.toString(p.x, 'f', 2), l.toString(p.y, 'f', 2), l.toString(compassHeadingDeg(p.headingDeg), 'f', 1),
+                            .arg(l.toString(p.x, 'f', 2), l.toString(p.y, 'f', 2), l.toString(widgets::compassHeadingDeg(p.headingDeg), 'f', 1),
                                  l.toString(h.lastSweeperDeg(), 'f', 1), l.toString(h.lastPanDeg(), 'f', 1)));
     } else {
         m_pose->setText(QString());

@@ -3,6 +3,7 @@ radar_add_test_suite(widgets_tests
     colormap_test.cpp
     connectionmodel_test.cpp
     fielderrortext_test.cpp
+    flowlayout_test.cpp
     livedata_test.cpp
     mapcolors_test.cpp
     maptiles_test.cpp

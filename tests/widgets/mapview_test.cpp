@@ -12,6 +12,7 @@
 #include <QFileInfo>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTest>
 
 #include <gtest/gtest.h>
 
@@ -255,4 +256,72 @@ TEST(MapView, ExportsTheViewAndRadarMapsFiles)
         v.setLayerVisible(MapLayer::PMin, true);
         v.exportViewPng(QString::fromLocal8Bit(shot).replace(".png", "-pmin.png"));
     }
+}
+
+// In a small view (the Map dock on a laptop screen) the legend of every layer would cover half
+// the map: it folds to its button, and a click on the button opens or folds it.
+TEST(MapView, TheLegendFoldsInASmallViewAndOpensOnClick)
+{
+    MapView big;
+    big.setAutoRefresh(false);
+    big.resize(900, 700);
+    big.setMapper(hallMapper(60));
+    const MapLegend::Layout open = big.legendLayout();
+    EXPECT_TRUE(open.open) << "room enough: the legend is shown";
+    EXPECT_LE(open.box.width(), MapLegend::kMaxWidthPart * 900);
+    EXPECT_LE(open.box.right(), 900);
+
+    MapView v;
+    v.setAutoRefresh(false);
+    v.resize(360, 260);
+    v.setMapper(hallMapper(60));
+    const MapLegend::Layout folded = v.legendLayout();
+    ASSERT_FALSE(folded.button.isEmpty());
+    EXPECT_FALSE(folded.open);
+    EXPECT_LT(folded.box.width() * folded.box.height(), 0.05 * 360 * 260) << "folded, it covers a corner only";
+    EXPECT_GE(folded.box.left(), 0);
+    EXPECT_LE(folded.box.right(), 360);
+    QTest::mouseClick(&v, Qt::LeftButton, {}, folded.button.center().toPoint());
+    const MapLegend::Layout opened = v.legendLayout();
+    EXPECT_TRUE(opened.open) << "a click on the button opens it whatever the size";
+    EXPECT_GT(opened.box.height(), 3 * folded.box.height());
+    QTest::mouseClick(&v, Qt::LeftButton, {}, opened.button.center().toPoint());
+    EXPECT_FALSE(v.legendLayout().open);
+    // A click on the map itself is a drag, not a legend click.
+    QTest::mouseClick(&v, Qt::LeftButton, {}, QPoint(60, 200));
+    EXPECT_FALSE(v.legendLayout().open);
+}
+
+// A drive's map grows: until the user zooms or pans the whole map stays in view; after that the
+// view is the user's, and F (fit) hands it back.
+TEST(MapView, TheGrowingMapStaysInViewUntilTheUserZooms)
+{
+    MapView v;
+    v.setAutoRefresh(false);
+    v.resize(400, 300);
+    std::shared_ptr<mapping::Mapper> mapper = mapping::makeMapper(mapping::Algorithm::Radar, mapping::MappingParams{});
+    mapHall(*mapper, 0, 10, 400); // the drive's start
+    v.setMapper(mapper);
+    const auto inView = [&] {
+        const QRectF s = v.viewport().toScreen(v.model().mapRect());
+        return s.left() >= -1e-6 && s.top() >= -1e-6 && s.right() <= 400 + 1e-6 && s.bottom() <= 300 + 1e-6;
+    };
+    const QRectF first = v.model().mapRect();
+    mapHall(*mapper, 10, 190, 400);
+    v.refresh();
+    ASSERT_NE(v.model().mapRect(), first) << "the map grew";
+    EXPECT_TRUE(inView()) << "refitted to the grown map";
+    EXPECT_FALSE(v.userMovedView());
+
+    QWheelEvent wheel(QPointF(200, 150), v.mapToGlobal(QPointF(200, 150)), QPoint(), QPoint(0, 480), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&v, &wheel);
+    EXPECT_TRUE(v.userMovedView());
+    const double scale = v.viewport().scale();
+    mapHall(*mapper, 200, 200, 400);
+    v.refresh();
+    EXPECT_DOUBLE_EQ(v.viewport().scale(), scale) << "the user's zoom holds";
+    QTest::keyClick(&v, Qt::Key_F);
+    EXPECT_FALSE(v.userMovedView());
+    EXPECT_TRUE(inView());
 }

@@ -1,3 +1,4 @@
+#include "compassheading.h"
 #include "connectionpanel.h"
 #include "devicespanel.h"
 #include "parameterpanel.h"
@@ -12,6 +13,8 @@
 #include <QTest>
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 using namespace radar;
 using namespace radar::widgets;
@@ -107,6 +110,27 @@ TEST(DevicesPanel, ProducesProtocolCommands)
     f.pose = Pose{1.0f, 2.0f, 0.5f, 90.0f};
     panel.showFrame(f);
     EXPECT_TRUE(panel.poseText().contains("heading 90.0"));
+}
+
+// A looping drive's heading runs on past 360 (and below 0 turning back): the Devices dock reads
+// it 0-360, as the Map dock does, through the same function.
+TEST(DevicesPanel, HeadingReadsZeroTo360)
+{
+    EXPECT_DOUBLE_EQ(compassHeadingDeg(450.0), 90.0);
+    EXPECT_DOUBLE_EQ(compassHeadingDeg(-90.0), 270.0);
+    EXPECT_DOUBLE_EQ(compassHeadingDeg(720.0), 0.0);
+    EXPECT_DOUBLE_EQ(compassHeadingDeg(359.5), 359.5);
+    EXPECT_FALSE(std::signbit(compassHeadingDeg(-0.0)));
+    EXPECT_FALSE(std::signbit(compassHeadingDeg(-360.0)));
+    EXPECT_TRUE(std::isnan(compassHeadingDeg(std::nan(""))));
+    DevicesPanel panel;
+    Frame f;
+    f.pose = Pose{1.0f, 2.0f, 0.5f, 540.0f};
+    panel.showFrame(f);
+    EXPECT_TRUE(panel.poseText().contains("heading 180.0")) << panel.poseText().toStdString();
+    f.pose.headingDeg = -45.0f;
+    panel.showFrame(f);
+    EXPECT_TRUE(panel.poseText().contains("heading 315.0")) << panel.poseText().toStdString();
 }
 
 TEST(RecordingPanel, EmptyNoteIsRefusedAndRecordAsksForTheFile)
