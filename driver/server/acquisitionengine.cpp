@@ -80,6 +80,7 @@ void AcquisitionEngine::stop()
         m_running = false;
     }
     m_workCv.notify_all();
+    m_readerCv.notify_all();
     {
         std::lock_guard lock(m_bufferMutex);
     }
@@ -239,6 +240,43 @@ void AcquisitionEngine::setError(const std::string &error)
     m_lastError = error;
 }
 
+void AcquisitionEngine::setReaderFloor(std::optional<std::uint64_t> lastSeqRead)
+{
+    {
+        std::lock_guard lock(m_readerMutex);
+        m_haveReader = lastSeqRead.has_value();
+        m_readerFloor = lastSeqRead.value_or(0);
+        m_readerStampS = nowS();
+    }
+    m_readerCv.notify_all();
+}
+
+std::uint64_t AcquisitionEngine::readerLagLimit() const
+{
+    // A ring bounded by bytes (large frames) holds fewer frames than its capacity.
+    std::size_t held = m_ring.capacity();
+    if (m_ring.byteBudget() != SIZE_MAX && m_ring.bytes() >= m_ring.byteBudget() / 10 * 9)
+        held = std::min(held, m_ring.size());
+    return std::max<std::uint64_t>(2, held / 2);
+}
+
+void AcquisitionEngine::waitForReaders(std::uint64_t seq)
+{
+    if (!pacesToReaders())
+        return;
+    const std::uint64_t limit = readerLagLimit();
+    std::unique_lock lock(m_readerMutex);
+    const auto free = [&] {
+        return !m_running || !m_haveReader || seq <= m_readerFloor + limit || nowS() - m_readerStampS > kReaderActiveS;
+    };
+    if (free())
+        return;
+    ++m_heldBack;
+    // Short waits: a reader that stops reporting is let go after kReaderActiveS.
+    while (!free())
+        m_readerCv.wait_for(lock, std::chrono::milliseconds(20));
+}
+
 bool AcquisitionEngine::waitForWork(bool &idle)
 {
     std::unique_lock lock(m_mutex);
@@ -326,6 +364,14 @@ void AcquisitionEngine::acquisitionLoop()
                 break;
             capture = std::move(m_free.front());
             m_free.pop_front();
+        }
+        if (pacesToReaders()) {
+            std::uint64_t seq;
+            {
+                std::lock_guard lock(m_mutex);
+                seq = m_nextSeq;
+            }
+            waitForReaders(seq);
         }
         auto start = std::chrono::steady_clock::now();
         if (!m_fast && m_backend->needsPacing() && start < nextStart) {

@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <utility>
@@ -63,6 +64,20 @@ public:
     // The clock of the devices and the simulated drive: nowS() in real time, simulated time ahead
     // of it otherwise. Motion and SIM:DRIV take their start times from it.
     double deviceNowS() const;
+    // Pacing to readers (with simulated time only, where a frame's time does not follow the wall
+    // clock): acquisition holds back while the slowest streaming reader is half a ring behind,
+    // so a fast drive loses no frame to a client that reads slower than the simulator runs.
+    // The network thread reports the slowest active reader's last seq; a report older than
+    // kReaderActiveS counts as no reader (a stalled client holds acquisition back that long
+    // at most).
+    void setPaceToReaders(bool on) { m_paceToReaders = on; }
+    bool pacesToReaders() const { return m_paceToReaders && m_simulatedTime; }
+    void setReaderFloor(std::optional<std::uint64_t> lastSeqRead);
+    // Long enough for a GUI thread that stalls a moment on a loaded machine (the workbench).
+    static constexpr double kReaderActiveS = 3.0;
+    // How far acquisition may run ahead of the slowest reader: half the frames the ring holds.
+    std::uint64_t readerLagLimit() const;
+    std::uint64_t framesHeldBackFor() const { return m_heldBack.load(); } // acquisitions that waited
     FrameRing &ring() { return m_ring; }
     MotionDevices &motion() { return m_motion; }
     Backend &backend() { return *m_backend; }
@@ -88,6 +103,7 @@ private:
     double acquisitionTime(std::chrono::steady_clock::time_point start, double periodS, bool afterIdle);
     void adoptRecorded(Capture &capture, RadarConfig &config, DerivedParams &derived, std::uint32_t &id);
     void setError(const std::string &error);
+    void waitForReaders(std::uint64_t seq);
 
     std::unique_ptr<Backend> m_backend;
     bool m_fast;
@@ -119,6 +135,14 @@ private:
     std::condition_variable m_bufferCv;
     std::deque<std::unique_ptr<Capture>> m_free;
     std::deque<std::unique_ptr<Capture>> m_filled;
+
+    bool m_paceToReaders = false;
+    std::mutex m_readerMutex;
+    std::condition_variable m_readerCv;
+    bool m_haveReader = false;          // guarded by m_readerMutex
+    std::uint64_t m_readerFloor = 0;    // the slowest active reader's last seq
+    double m_readerStampS = 0;          // nowS() of the report
+    std::atomic<std::uint64_t> m_heldBack{0};
 
     std::function<void()> m_listener;
     std::atomic<std::uint64_t> m_acquired{0};

@@ -126,6 +126,11 @@ bool CommandHandler::resume(Connection &conn, double nowS)
         bool found = w.newest ? m_engine.ring().newest(entry) : m_engine.ring().after(w.afterSeq, entry);
         if (found) {
             answerFrame(conn, entry, w.data);
+            if (!w.newest) {
+                conn.reader = true;
+                conn.readSeq = std::max(conn.readSeq, entry.seq);
+                conn.lastReadS = nowS;
+            }
             break;
         }
         if (nowS < w.deadlineS)

@@ -55,6 +55,11 @@ struct Connection {
     std::size_t outputOffset = 0; // bytes of output.front() already sent
     std::size_t outputBytes = 0;
     double lastProgressS = 0;     // engine time a byte of output last went out (or none waited)
+    // A streaming reader (FETCh with after_seq): the last seq it was sent and when it asked.
+    // Pacing to readers (--fast, simulated time) holds acquisition back for the slowest one.
+    bool reader = false;
+    std::uint64_t readSeq = 0;
+    double lastReadS = 0;
 
     void send(SharedBytes bytes)
     {

@@ -18,7 +18,7 @@ namespace {
 const char *kUsage =
     "usage: lambda-radard [--backend sim|spidev|replay|fake] [--scene FILE] [--recording FILE]\n"
     "                     [--listen HOST:PORT]\n"
-    "                     [--token-file FILE] [--fast] [--spi-device DEV] [--quiet]\n"
+    "                     [--token-file FILE] [--fast [--pace-to-readers]] [--spi-device DEV] [--quiet]\n"
     "  --backend B       front end: sim (simulator, default), spidev (Orion over Linux spidev),\n"
     "                    replay (a recording, needs --recording), fake (closed-form tones, for tests)\n"
     "  --scene FILE      sim: scene JSON (default resources/scenes/default.json, else built-in)\n"
@@ -27,6 +27,9 @@ const char *kUsage =
     "  --recording FILE  replay: the recording to serve (looped, with its own configuration)\n"
     "  --fast            acquire as fast as possible instead of the module's pace, in simulated\n"
     "                    time (a simulated drive follows its trajectory frame by frame)\n"
+    "  --pace-to-readers with --fast: acquisition waits for the slowest client fetching with\n"
+    "                    after_seq once it is half a ring behind, so it misses no frame (a client\n"
+    "                    that stops fetching for 3 s no longer holds it back)\n"
     "  --spi-device DEV  spidev: the DDS device (default /dev/spidev1.0; the ADC is DEV's .1)\n"
     "  --quiet           no log lines on stderr\n"
     "  --require-token-off-loopback  refuse to start on an address other than loopback without\n"
@@ -106,6 +109,8 @@ int main(int argc, char **argv)
         } else if (a == "--fast") {
             options.fast = true;
             options.simulatedTime = true;
+        } else if (a == "--pace-to-readers") {
+            options.paceToReaders = true;
         } else if (a == "--quiet") {
             options.quiet = true;
         } else if (a == "--require-token-off-loopback") {
@@ -116,6 +121,8 @@ int main(int argc, char **argv)
     }
     if (!options.scenePath.empty() && options.backend != "sim")
         return usageError("--scene only applies to --backend sim");
+    if (options.paceToReaders && !options.fast)
+        return usageError("--pace-to-readers needs --fast (at the module's pace no client holds acquisition back)");
     if (options.backend == "replay" && options.recordingPath.empty())
         return usageError("--backend replay needs --recording FILE");
     if (!options.recordingPath.empty() && options.backend != "replay")

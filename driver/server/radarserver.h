@@ -19,6 +19,11 @@ struct ServerOptions {
     bool fast = false;             // acquire as fast as possible instead of the module's pace
     bool simulatedTime = false;    // a frame's time advances by at least its frame period (a fast drive
                                    // follows its trajectory frame by frame, not by the wall clock)
+    // With simulatedTime: acquisition waits for the slowest streaming reader (FETCh with
+    // after_seq) once it is half a ring behind, so it gets every frame of a fast drive. A reader
+    // that has not fetched for 3 s no longer holds it back. Off by default: then no client
+    // ever slows acquisition (protocol.md).
+    bool paceToReaders = false;
     std::string spiDevice = "/dev/spidev1.0"; // spidev backend
     std::size_t ringFrames = 2048;  // recent frames kept for FETCh ...
     std::size_t ringBytes = 64u << 20; // ... and at most this many bytes of them (oldest leave first)
@@ -37,6 +42,8 @@ struct ServerStats {
     std::size_t ringFrames = 0;
     std::size_t ringBytes = 0;
     std::size_t connections = 0;
+    std::uint64_t acquisitions = 0;       // frames acquired since start
+    std::uint64_t heldBackForReaders = 0; // acquisitions that waited for a slow reader (paceToReaders)
 };
 
 class ServerCore;

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <fcntl.h>
 #include <limits>
+#include <optional>
 #include <fstream>
 #include <iostream>
 #include <netdb.h>
@@ -139,6 +140,7 @@ bool ServerCore::start(std::string &error)
         return false;
     m_engine = std::make_unique<AcquisitionEngine>(std::move(backend), m_options.fast, m_options.ringFrames, m_options.ringBytes);
     m_engine->setSimulatedTime(m_options.simulatedTime);
+    m_engine->setPaceToReaders(m_options.paceToReaders);
     m_shared.engine = m_engine.get();
     m_shared.identity = std::string(kProjectName) + "," + m_engine->backend().model() + "," + m_engine->backend().serial() + "," + kVersion;
     m_shared.log = [this](const std::string &line) { log(line); };
@@ -258,6 +260,7 @@ void ServerCore::loop()
                 flush(conn);
         }
         resumeWaits();
+        reportReaders();
         closeUnauthenticated();
         // Connections marked closing (dropped, or done after EOF) leave once their output went out.
         std::vector<std::uint64_t> done;
@@ -450,6 +453,19 @@ void ServerCore::resumeWaits()
     }
 }
 
+// With pacing to readers: the slowest streaming reader that asked within kReaderActiveS.
+void ServerCore::reportReaders()
+{
+    if (!m_engine->pacesToReaders())
+        return;
+    const double now = m_engine->nowS();
+    std::optional<std::uint64_t> floor;
+    for (const auto &[id, conn] : m_connections)
+        if (conn->reader && now - conn->lastReadS <= AcquisitionEngine::kReaderActiveS)
+            floor = floor ? std::min(*floor, conn->readSeq) : conn->readSeq;
+    m_engine->setReaderFloor(floor);
+}
+
 bool ServerCore::authPending(const Connection &conn) const
 {
     return !m_shared.token.empty() && !conn.authenticated;
@@ -504,6 +520,8 @@ ServerStats ServerCore::stats() const
     if (m_engine) {
         s.ringFrames = m_engine->ring().size();
         s.ringBytes = m_engine->ring().bytes();
+        s.acquisitions = m_engine->acquisitions();
+        s.heldBackForReaders = m_engine->framesHeldBackFor();
     }
     return s;
 }

@@ -44,6 +44,7 @@ private:
     void flush(Connection &conn);
     void closeConnection(std::uint64_t id, const char *why);
     void resumeWaits();
+    void reportReaders();
     void noteOutput(const Connection &conn);
     void dropStalled(Connection &conn, double nowS);
     bool authPending(const Connection &conn) const;

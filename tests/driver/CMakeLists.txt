@@ -3,7 +3,7 @@
 radar_add_test_suite(driver_tests
   SOURCES configcommandtests.cpp protocoltests.cpp servertests.cpp devicetests.cpp stresstests.cpp serverloadtests.cpp spidevtests.cpp programtests.cpp testserver.cpp
     answerreadertests.cpp syncclientanswertests.cpp syncclientdevicetests.cpp fakeanswerserver.cpp
-    framertimingtests.cpp numbertests.cpp accesstests.cpp jsonentrytests.cpp confighistorytests.cpp drivestamptests.cpp
+    framertimingtests.cpp numbertests.cpp accesstests.cpp jsonentrytests.cpp confighistorytests.cpp drivestamptests.cpp drivepacetests.cpp
     servicetests.cpp
   LIBS radar_driver radar_syncclient radar_protocol radar_core nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(driver_tests PROPERTIES AUTOMOC OFF)
