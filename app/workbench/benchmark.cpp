@@ -1,7 +1,11 @@
 #include "benchmark.h"
 
 #include "mainwindow.h"
+#include "mapdock.h"
+#include "mapfeeder.h"
 #include "session.h"
+
+#include "mapview.h"
 
 #include "livedata.h"
 #include "waterfallview.h"
@@ -9,6 +13,7 @@
 #include <QCoreApplication>
 #include <QString>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <sys/resource.h>
@@ -61,25 +66,40 @@ Benchmark::Sample Benchmark::sample() const
     s.profilePaints = m_window->profilePaints();
     s.waterfallPaints = m_window->waterfallPaints();
     s.ifPaints = m_window->ifPaints();
+    s.displayTicks = m_window->displayTicks();
+    if (const MapFeeder *map = m_session->map()) {
+        s.mapped = map->counters().mapped;
+        s.mapperCpuS = map->workerCpuSeconds();
+    }
+    if (const MapDock *dock = m_window->mapDock())
+        s.mapPaints = dock->view()->paintCount();
     return s;
+}
+
+// Measuring starts once what is measured runs: padded frames painted, or frames being mapped.
+bool Benchmark::ready()
+{
+    const auto *data = m_session->data();
+    if (const MapFeeder *map = m_session->map())
+        return map->counters().mapped > 0 && m_window->mapDock();
+    if (!m_applied && m_session->serverConfig()) {
+        RadarConfig c = *m_session->serverConfig();
+        c.processing.padding = kPadding;
+        m_session->apply(c);
+        m_applied = true;
+    }
+    return data->hasData() && data->config().processing.padding == kPadding && data->waterfall().rows() > 10;
 }
 
 void Benchmark::poll()
 {
-    const auto *data = m_session->data();
     if (!m_measuring) {
-        if (!m_applied && m_session->serverConfig()) {
-            RadarConfig c = *m_session->serverConfig();
-            c.processing.padding = kPadding;
-            m_session->apply(c);
-            m_applied = true;
-        }
-        // Measure only once frames of the padded configuration are painted.
-        if (data->hasData() && data->config().processing.padding == kPadding && data->waterfall().rows() > 10) {
+        if (ready()) {
             m_start = sample();
             m_measuring = true;
         } else if (m_clock.elapsed() / 1000.0 > kStartTimeoutS) {
-            std::fprintf(stderr, "radar-workbench: benchmark: no frames with padding %d within %.0f s (%s)\n", kPadding,
+            std::fprintf(stderr, "radar-workbench: benchmark: %s within %.0f s (%s)\n",
+                         m_session->map() ? "no frame was mapped" : qPrintable(QStringLiteral("no frames with padding %1").arg(kPadding)),
                          kStartTimeoutS, qPrintable(m_session->connection()->stateText()));
             m_exitCode = 1;
             QCoreApplication::exit(1);
@@ -105,10 +125,30 @@ void Benchmark::finish()
         QString::asprintf("ingest_fps=%.1f dropped=%llu\n", (end.frames - m_start.frames) / t,
                           static_cast<unsigned long long>(data->framesMissed())) +
         QString::asprintf("cpu gui_thread=%.0f%% process=%.0f%% (process includes the embedded simulator server)\n",
-                          100.0 * (end.threadCpuS - m_start.threadCpuS) / t, 100.0 * (end.processCpuS - m_start.processCpuS) / t);
+                          100.0 * (end.threadCpuS - m_start.threadCpuS) / t, 100.0 * (end.processCpuS - m_start.processCpuS) / t) +
+        mapReport(end, t);
     std::fputs(report.toUtf8().constData(), stdout);
     std::fflush(stdout);
     QCoreApplication::exit(0);
+}
+
+QString Benchmark::mapReport(const Sample &end, double t) const
+{
+    const MapFeeder *map = m_session->map();
+    if (!map)
+        return {};
+    const MapFeeder::Counters c = map->counters();
+    const double frames = std::max<double>(1, end.mapped - m_start.mapped);
+    return QString::asprintf("map frames_per_s=%.1f mapped=%llu queued=%llu without_pose=%llu refused=%llu\n",
+                             (end.mapped - m_start.mapped) / t, static_cast<unsigned long long>(c.mapped),
+                             static_cast<unsigned long long>(c.queued), static_cast<unsigned long long>(c.noPose),
+                             static_cast<unsigned long long>(c.rejected)) +
+           QString::asprintf("map paint_fps map=%.1f display_ticks=%.1f\n", (end.mapPaints - m_start.mapPaints) / t,
+                             (end.displayTicks - m_start.displayTicks) / t) +
+           // CPU per frame does not depend on how busy the machine is, the rates above do: the
+           // frames per CPU second each part could take on a core of its own.
+           QString::asprintf("map cpu_ms_per_frame mapper=%.3f gui_thread=%.3f process=%.3f\n", 1000 * (end.mapperCpuS - m_start.mapperCpuS) / frames,
+                             1000 * (end.threadCpuS - m_start.threadCpuS) / frames, 1000 * (end.processCpuS - m_start.processCpuS) / frames);
 }
 
 } // namespace radar::workbench

@@ -94,45 +94,45 @@ QDockWidget *MainWindow::addDock(const QString &title, const QString &name, QWid
     return dock;
 }
 
+namespace {
+// Narrow enough that the left and right docks and the plots share a 1280-pixel screen; a
+// panel wider than its dock scrolls instead of pushing the window off the screen.
+constexpr int kDockMinWidth = 220;
+
+QScrollArea *scrolled(QWidget *content, QWidget *parent)
+{
+    auto *scroll = new QScrollArea(parent);
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setMinimumWidth(kDockMinWidth);
+    return scroll;
+}
+} // namespace
+
 void MainWindow::buildDocks()
 {
     m_connectionPanel = new widgets::ConnectionPanel(m_session->connection(), this);
     m_parameters = new widgets::ParameterPanel(this);
-    auto *scroll = new QScrollArea(this);
-    scroll->setWidget(m_parameters);
-    scroll->setWidgetResizable(true);
-    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    // Narrow enough for a 1366-pixel laptop screen; the fields shrink, the panel scrolls.
-    scroll->setMinimumWidth(std::min(m_parameters->sizeHint().width() + 24, 380));
     m_ifPlot = new widgets::IfPlot(m_session->data(), this);
+    m_ifPlot->setMinimumWidth(kDockMinWidth);
     m_devices = new widgets::DevicesPanel(this);
     m_recordingPanel = new widgets::RecordingPanel(this);
-    auto *devicesScroll = new QScrollArea(this);
-    devicesScroll->setWidget(m_devices);
-    devicesScroll->setWidgetResizable(true);
-    auto *recordingScroll = new QScrollArea(this);
-    recordingScroll->setWidget(m_recordingPanel);
-    recordingScroll->setWidgetResizable(true);
-    // Wide enough that no control is cut off; only the height scrolls.
-    const int rightWidth = std::min(std::max(m_devices->sizeHint().width(), m_recordingPanel->sizeHint().width()) + 24, 340);
-    devicesScroll->setMinimumWidth(rightWidth);
-    recordingScroll->setMinimumWidth(rightWidth);
-    m_ifPlot->setMinimumWidth(rightWidth);
 
     // During a replay the dock says what is playing instead of offering a connection.
     m_connectionStack = new QStackedWidget(this);
     m_connectionStack->addWidget(m_connectionPanel);
     m_replayPanel = new ReplayPanel(m_session->replay(), this);
     m_connectionStack->addWidget(m_replayPanel);
-    QDockWidget *connection = addDock(tr("Connection"), QStringLiteral("connectionDock"), m_connectionStack, Qt::LeftDockWidgetArea);
-    QDockWidget *params = addDock(tr("Parameters"), QStringLiteral("parametersDock"), scroll, Qt::LeftDockWidgetArea);
+    QDockWidget *connection = addDock(tr("Connection"), QStringLiteral("connectionDock"), scrolled(m_connectionStack, this),
+                                      Qt::LeftDockWidgetArea);
+    QDockWidget *params = addDock(tr("Parameters"), QStringLiteral("parametersDock"), scrolled(m_parameters, this), Qt::LeftDockWidgetArea);
     addDock(tr("IF signal"), QStringLiteral("ifDock"), m_ifPlot, Qt::RightDockWidgetArea);
-    QDockWidget *devices = addDock(tr("Devices"), QStringLiteral("devicesDock"), devicesScroll, Qt::RightDockWidgetArea);
-    QDockWidget *record = addDock(tr("Recording"), QStringLiteral("recordingDock"), recordingScroll, Qt::RightDockWidgetArea);
+    QDockWidget *devices = addDock(tr("Devices"), QStringLiteral("devicesDock"), scrolled(m_devices, this), Qt::RightDockWidgetArea);
+    QDockWidget *record = addDock(tr("Recording"), QStringLiteral("recordingDock"), scrolled(m_recordingPanel, this), Qt::RightDockWidgetArea);
     tabifyDockWidget(devices, record);
     devices->raise();
     splitDockWidget(connection, params, Qt::Vertical);
-    resizeDocks({connection, params}, {230, 640}, Qt::Vertical);
 }
 
 void MainWindow::wireSession()
@@ -217,6 +217,7 @@ QString MainWindow::bannerText() const { return m_banner->isHidden() ? QString()
 
 void MainWindow::displayTick()
 {
+    ++m_displayTicks;
     for (const RegisteredView &v : m_views)
         if (v.refresh)
             v.refresh();

@@ -52,6 +52,8 @@ public:
     std::uint64_t profilePaints() const;
     std::uint64_t waterfallPaints() const;
     std::uint64_t ifPaints() const;
+    // Ticks of the ~60 Hz display timer so far (each refreshes every registered view).
+    std::uint64_t displayTicks() const { return m_displayTicks; }
 
     void restoreLayout();
 
@@ -63,6 +65,9 @@ public:
     MapDock *mapDock() const { return m_mapDock; }
     ReplayPanel *replayPanel() const { return m_replayPanel; }
     bool showsReplay() const;
+    // The size and place within a screen's available area (fitToScreen() uses the window's
+    // screen); the docks share the width in proportion.
+    void fitTo(const QRect &available);
 
 protected:
     void closeEvent(QCloseEvent *event) override;
@@ -74,6 +79,7 @@ private:
     void buildLanguageMenu(QMenu *menu);
     void registerPlotViews();
     void fitToScreen();
+    void arrangeDocks(const QSize &size);
     void showReplaySource();
     void wireSession();
     void wireRecording();
@@ -105,6 +111,7 @@ private:
     QTimer m_display;
     QTimer m_statusTimer;
     std::uint64_t m_paintedRevision = 0;
+    std::uint64_t m_displayTicks = 0;
 };
 
 } // namespace radar::workbench

@@ -91,9 +91,13 @@ void MainWindow::showMap(MapFeeder *feeder)
         return;
     m_mapDock = new MapDock(m_session, feeder, this);
     QDockWidget *dock = addDock(tr("Map"), QStringLiteral("mapDock"), m_mapDock, Qt::RightDockWidgetArea);
-    // The map wants the room: it takes the right-hand area's first tab, the IF plot beside it.
+    // The map wants the room: the whole right-hand column, the IF plot, devices and recording
+    // as tabs beside it (the Map dock shows the pose and the stamped angles itself).
     if (auto *ifDock = findChild<QDockWidget *>(QStringLiteral("ifDock")))
-        tabifyDockWidget(ifDock, dock);
+        tabifyDockWidget(ifDock, dock); // the map joins the IF plot's place ...
+    for (const char *name : {"devicesDock", "recordingDock"})
+        if (auto *other = findChild<QDockWidget *>(QLatin1String(name)))
+            tabifyDockWidget(dock, other); // ... and the others join the map's tabs
     dock->raise();
     if (m_viewMenu)
         m_viewMenu->insertAction(m_viewMenu->actions().value(m_viewMenu->actions().size() - 2), dock->toggleViewAction());
@@ -102,18 +106,45 @@ void MainWindow::showMap(MapFeeder *feeder)
     map.refresh = [this] { m_mapDock->refresh(); };
     map.reset = [this] { m_mapDock->resetView(); };
     registerView(std::move(map));
+    fitToScreen(); // the map dock changed what fits
 }
 
 void MainWindow::fitToScreen()
 {
+    const QScreen *s = screen() ? screen() : QGuiApplication::primaryScreen();
+    fitTo(s ? s->availableGeometry() : QRect(0, 0, 1400, 900));
+}
+
+void MainWindow::fitTo(const QRect &avail)
+{
     // 1400 x 900 where it fits; on a smaller screen (a 1366 x 768 laptop) the available area less
     // the window frame, placed inside it.
-    const QScreen *s = screen() ? screen() : QGuiApplication::primaryScreen();
-    const QRect avail = s ? s->availableGeometry() : QRect(0, 0, 1400, 900);
     const QSize frame(24, 48); // title bar and borders the window manager adds
-    const QSize size = QSize(1400, 900).boundedTo(avail.size() - frame);
+    const QSize size = QSize(1400, 900).boundedTo(avail.size() - frame).expandedTo(minimumSizeHint());
     resize(size);
-    move(avail.topLeft() + QPoint((avail.width() - size.width()) / 2, std::max(0, (avail.height() - size.height() - frame.height()) / 2)));
+    move(avail.topLeft() + QPoint(std::max(0, (avail.width() - size.width()) / 2),
+                                  std::max(0, (avail.height() - size.height() - frame.height()) / 2)));
+    arrangeDocks(size);
+}
+
+void MainWindow::arrangeDocks(const QSize &size)
+{
+    // Shares of the width: the plots keep the middle, the map (when shown) gets the most of the
+    // right-hand side. The docks' own minimums (kDockMinWidth) bound them from below.
+    const auto dock = [this](const char *name) { return findChild<QDockWidget *>(QLatin1String(name)); };
+    QDockWidget *connection = dock("connectionDock"), *params = dock("parametersDock"), *ifDock = dock("ifDock"),
+                *devices = dock("devicesDock");
+    if (!connection || !params || !ifDock || !devices)
+        return;
+    const int w = size.width(), h = size.height();
+    const int left = std::clamp(w * 26 / 100, 330, 400);
+    const int right = std::clamp(w * (m_mapDock ? 29 : 25) / 100, 260, m_mapDock ? 520 : 380);
+    resizeDocks({connection, ifDock}, {left, right}, Qt::Horizontal);
+    // Connection: its state and server at a glance; the parameters scroll below it.
+    resizeDocks({connection, params}, {std::max(190, h * 32 / 100), h * 68 / 100}, Qt::Vertical);
+    // The IF plot above, devices and recording below (with the map they are all its tabs).
+    if (!m_mapDock)
+        resizeDocks({ifDock, devices}, {h * 55 / 100, h * 45 / 100}, Qt::Vertical);
 }
 
 void MainWindow::showReplaySource()

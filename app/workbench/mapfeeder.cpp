@@ -6,6 +6,8 @@
 #include <QMetaObject>
 
 #include <chrono>
+#include <ctime>
+#include <pthread.h>
 #include <stdexcept>
 #include <variant>
 
@@ -155,6 +157,15 @@ MapFeeder::Counters MapFeeder::counters() const
     return c;
 }
 
+double MapFeeder::workerCpuSeconds() const
+{
+    clockid_t id;
+    timespec ts{};
+    if (pthread_getcpuclockid(const_cast<std::thread &>(m_thread).native_handle(), &id) != 0 || clock_gettime(id, &ts) != 0)
+        return 0;
+    return static_cast<double>(ts.tv_sec) + ts.tv_nsec * 1e-9;
+}
+
 bool MapFeeder::waitIdle(int timeoutMs) const
 {
     std::unique_lock lock(m_mutex);
@@ -249,6 +260,7 @@ void MapFeeder::startMapper(const Settings &settings)
             if (i.kind == Item::Kind::Config)
                 m_worker->measurer.setConfiguration(i.configId, i.config, i.derived.binM);
     }
+    m_worker->measurer.setRangeCalibration(settings.rangeCalibration);
     std::shared_ptr<mapping::Mapper> mapper;
     try {
         mapper = mapping::makeMapper(settings.algorithm, params);

@@ -13,6 +13,7 @@
 #include "framesink.h"
 #include "mapper.h"
 #include "posehealth.h"
+#include "rangecalibration.h"
 
 #include <QObject>
 
@@ -34,6 +35,7 @@ public:
         mapping::MappingParams params;   // the thesis' values by default
         bool rangesFromDerived = true;   // false: params' own range limits
         bool perRamp = true;             // radar-map's default IF processing (--ramps ramp)
+        std::optional<RangeCalibration> rangeCalibration; // the workbench's (radar-map --range-calibration)
     };
     struct Counters {
         std::uint64_t received = 0;   // frames handed to the feeder
@@ -67,6 +69,8 @@ public:
 
     Counters counters() const;
     const PoseHealth &poseHealth() const { return m_health; }
+    // CPU time the worker thread used so far (the benchmark's per-frame cost of mapping).
+    double workerCpuSeconds() const;
     // Until the worker has mapped everything queued; false on timeout (tests, export at quit).
     bool waitIdle(int timeoutMs) const;
     // radar-map's files of the current map: PREFIX.yaml + PREFIX.pgm and PREFIX.png (--export-map).

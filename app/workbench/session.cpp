@@ -86,6 +86,9 @@ bool Session::start(const Options &options, QString &error)
         so.quiet = true;
         so.fast = options.fast;
         so.simulatedTime = options.fast; // cli.md: a fast drive follows its trajectory frame by frame
+        // ... and the simulator waits for the workbench rather than run ahead of it: every frame
+        // of a fast drive reaches the map (the workbench reads slower than the simulator runs).
+        so.paceToReaders = options.fast;
         so.backend = "sim";
         so.scenePath = (options.scenePath.isEmpty() ? defaultScene() : options.scenePath).toStdString();
         m_source = so.scenePath.empty() ? tr("built-in simulator")
@@ -107,6 +110,11 @@ bool Session::start(const Options &options, QString &error)
     m_client.setStreaming(true);
     m_connection.connectTo(host, port, options.token);
     return true;
+}
+
+server::ServerStats Session::serverStats() const
+{
+    return m_server ? m_server->stats() : server::ServerStats{};
 }
 
 bool Session::openReplay(const QString &path, QString &error)

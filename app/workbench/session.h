@@ -15,9 +15,7 @@
 #include <memory>
 #include <optional>
 
-namespace radar::server {
-class RadarServer;
-}
+#include "radarserver.h"
 
 namespace radar::workbench {
 
@@ -55,6 +53,9 @@ public:
     // Leaves the live source and replays a recording instead.
     bool openReplay(const QString &path, QString &error);
     bool embedded() const { return static_cast<bool>(m_server); }
+    // The embedded server's counters (acquisitions, held back for a slow reader ...); zeros
+    // without one.
+    server::ServerStats serverStats() const;
     QString sourceDescription() const { return m_source; }
 
     void apply(const RadarConfig &config);

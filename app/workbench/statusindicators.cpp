@@ -17,6 +17,9 @@ StatusIndicators::StatusIndicators(QStatusBar *bar)
     , m_recording(new QLabel(bar))
 {
     bar->addWidget(m_source, 1);
+    // A long source (a scene's or a recording's file name) gives way on a small screen.
+    m_source->setMinimumWidth(1);
+    m_source->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     for (QLabel *l : {m_fpsLabel, m_dropped, m_latency, m_config, m_recording})
         bar->addPermanentWidget(l);
     m_fpsLabel->setToolTip(tr("Frames received per second / plot repaints per second"));
@@ -27,7 +30,11 @@ StatusIndicators::StatusIndicators(QStatusBar *bar)
     update(0, 0, 0, 0, false, 0);
 }
 
-void StatusIndicators::setSource(const QString &text) { m_source->setText(text); }
+void StatusIndicators::setSource(const QString &text)
+{
+    m_source->setText(text);
+    m_source->setToolTip(text);
+}
 
 void StatusIndicators::notePainted(std::uint64_t acquisitionNs)
 {

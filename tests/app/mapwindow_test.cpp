@@ -4,15 +4,20 @@
 #include "mainwindow.h"
 #include "mapdock.h"
 #include "mapfeeder.h"
+#include "mapview.h"
 #include "options.h"
 #include "replaypanel.h"
 #include "session.h"
+
+#include "profileview.h"
+#include "waterfallview.h"
 
 #include "devicespanel.h"
 #include "recorder.h"
 
 #include "configjson.h"
 
+#include <QApplication>
 #include <QDockWidget>
 #include <QGuiApplication>
 #include <QScreen>
@@ -102,17 +107,62 @@ TEST(MapWindow, ViewsAreRegisteredAndTheMapDockIsOneOfThem)
     EXPECT_EQ(w.paintCount(), w.profilePaints() + w.waterfallPaints() + w.ifPaints());
 }
 
-// Disabled: the docks' minimum widths add up to 1401 px, wider than a small screen (issue 13,
-// open): fitToScreen asks for less, the layout refuses.
-TEST(MapWindow, DISABLED_OpensWithinTheAvailableScreen)
+namespace {
+// Every visible dock gets at least what its content needs (else the content is cut off), and
+// no dock reaches past the window.
+void expectNothingClipped(const MainWindow &w)
+{
+    for (const QDockWidget *d : w.findChildren<QDockWidget *>()) {
+        if (d->isHidden() || !d->widget() || d->widget()->visibleRegion().isEmpty())
+            continue; // a hidden tab of a tabbed pair
+        const QSize need = d->widget()->minimumSizeHint(), have = d->widget()->size();
+        EXPECT_GE(have.width(), need.width()) << d->objectName().toStdString();
+        EXPECT_GE(have.height(), need.height()) << d->objectName().toStdString();
+        const QRect inWindow(d->mapTo(&w, QPoint(0, 0)), d->size());
+        EXPECT_TRUE(w.rect().contains(inWindow)) << d->objectName().toStdString();
+    }
+}
+} // namespace
+
+TEST(MapWindow, OpensWithinTheAvailableScreen)
 {
     Session session;
     MainWindow w(&session);
     w.showMap(session.enableMap());
+    w.show();
+    QApplication::processEvents();
     const QRect avail = QGuiApplication::primaryScreen()->availableGeometry();
     EXPECT_LE(w.width(), avail.width());
     EXPECT_LE(w.height(), avail.height());
     EXPECT_LE(w.width(), 1400);
+    EXPECT_LE(w.minimumSizeHint().width(), avail.width()) << "the layout itself fits the screen";
+    EXPECT_LE(w.minimumSizeHint().height(), avail.height());
+    EXPECT_TRUE(avail.contains(w.geometry())) << "placed inside the screen";
+    expectNothingClipped(w);
+}
+
+// A 1280 x 720 screen (a lab laptop's, less than the 1366 x 768 one the issue names) with the
+// Map dock: the plots, the map and every dock are usable.
+TEST(MapWindow, IsUsableAt1280x720WithTheMapDock)
+{
+    Session session;
+    MainWindow w(&session);
+    w.showMap(session.enableMap());
+    w.fitTo(QRect(0, 0, 1280, 720));
+    w.show();
+    for (int i = 0; i < 3; ++i)
+        QApplication::processEvents();
+    EXPECT_LE(w.width(), 1280);
+    EXPECT_LE(w.height(), 720);
+    expectNothingClipped(w);
+    const QSize map = w.mapDock()->view()->size();
+    EXPECT_GE(map.width(), 320) << "the map gets a usable share of the width";
+    EXPECT_GE(map.height(), 200);
+    for (QWidget *plot : {static_cast<QWidget *>(w.profile()), static_cast<QWidget *>(w.waterfallView())}) {
+        EXPECT_GE(plot->width(), 400) << "the plots keep the middle";
+        EXPECT_GE(plot->height(), 180);
+    }
+    EXPECT_FALSE(w.mapDock()->visibleRegion().isEmpty()) << "the map dock is the raised tab";
 }
 
 TEST(MapWindow, ReplaySaysWhatIsPlayingAndShowsTheStampedAngles)
