@@ -16,6 +16,7 @@ add_library(radar_workbench_lib STATIC
   mapparamsdialog.cpp
   options.cpp
   posehealth.cpp
+  rangecalibrationcontrol.cpp
   recording.cpp
   replaycontroller.cpp
   replaypanel.cpp

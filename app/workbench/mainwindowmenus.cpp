@@ -3,6 +3,7 @@
 
 #include "aboutdialog.h"
 #include "characterizemenu.h"
+#include "rangecalibrationcontrol.h"
 #include "session.h"
 
 #include "connectionpanel.h"
@@ -63,6 +64,9 @@ void MainWindow::buildMenus()
     buildLanguageMenu(m_viewMenu->addMenu(tr("&Language")));
 
     radar::wizards::installCharacterizeMenu(this, m_session->client(), m_session->embedded());
+    // The menu just added: its range calibration entries, applied to the live targets.
+    (new RangeCalibrationControl(m_session->data(), m_session->map(), statusBar(), this))
+        ->addActions(menuBar()->actions().constLast()->menu());
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&User guide"), QKeySequence(Qt::Key_F1), this, &MainWindow::showGuide);
     help->addAction(tr("&About"), this, &MainWindow::showAbout);

@@ -11,6 +11,7 @@ if(TARGET radar_workbench_lib)
       mapfeeder_test.cpp
       fastdrive_test.cpp
       mapwindow_test.cpp
+      rangecalibration_test.cpp
     LIBS radar_workbench_lib radar_mapinputs radar_sim radar_test_qtsupport Qt6::Test)
   # The command-line tests run the program itself.
   add_dependencies(app_tests radar-workbench)
