@@ -16,6 +16,8 @@
 
 namespace radar::workbench {
 namespace {
+constexpr int kPipelineDepth = 8;      // the module's 250 frames/s
+constexpr int kFastPipelineDepth = 64; // a few hundred kB of frames in flight at most
 QString defaultScene()
 {
     // The build tree and an installed tree both keep resources/ beside the program's folder.
@@ -106,6 +108,9 @@ bool Session::start(const Options &options, QString &error)
         m_source = tr("radar server %1:%2").arg(host).arg(port);
     }
     m_driveOnConnect = options.drive;
+    // Thousands of frames a second (--fast): more fetches in flight, so one read of the socket
+    // brings many frames and the GUI thread wakes once for them, not once a frame.
+    m_client.setPipelineDepth(options.fast ? kFastPipelineDepth : kPipelineDepth);
     // The client starts streaming (and asks for the configuration) as soon as it is connected.
     m_client.setStreaming(true);
     m_connection.connectTo(host, port, options.token);
