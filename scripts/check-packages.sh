@@ -133,7 +133,10 @@ removeDeb() {
 # installed radar-record 5 frames over loopback. RUN: how to start an armhf program, or "".
 serveAndRecord() {
   local run=$1 port=$((20000 + RANDOM % 20000))
-  inRoot $run /usr/bin/lambda-radard --backend sim --listen 127.0.0.1:$port > "$root/server.log" 2>&1 &
+  # chroot itself in the background (not inRoot, a function: $! would be a subshell and the
+  # kill below would miss the server).
+  chroot "$chr" env -i PATH=/usr/bin:/bin $run /usr/bin/lambda-radard --backend sim --listen 127.0.0.1:$port \
+    > "$root/server.log" 2>&1 &
   local server=$!
   for _ in $(seq 100); do grep -q "listening" "$root/server.log" && break; sleep 0.2; done
   if ! inRoot $run /usr/bin/radar-record --connect 127.0.0.1:$port --out /tmp/check.radrec --frames 5 --quiet \

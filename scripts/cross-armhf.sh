@@ -117,6 +117,11 @@ if [ "$runTests" = 1 ]; then
   # binfmt_misc is often missing in containers: run each suite through qemu-arm explicitly (no
   # -L: the multiarch libc6:armhf; the cross toolchain's copy crashes threaded programs).
   status=0
+  if [ ! -e /proc/sys/fs/binfmt_misc/qemu-arm ]; then
+    echo "cross-armhf: note: no binfmt_misc entry for ARM here, so the tests that start the armhf programs" \
+      "themselves (radar-record, radar-export, radar-map, lambda-radard as child processes) fail with" \
+      "exit status 126 (Exec format error); on a host with binfmt_misc and qemu-user-static they run"
+  fi
   for s in "${suites[@]}"; do
     start=$(date +%s)
     if qemu-arm "$build/tests/$s" --gtest_brief=1 > "$build/$s.qemu.log" 2>&1; then
@@ -125,7 +130,8 @@ if [ "$runTests" = 1 ]; then
       result=FAILED
       status=1
     fi
-    echo "cross-armhf: $s $result under qemu-arm in $(( $(date +%s) - start )) s ($(grep -c '^\[  FAILED  \]' "$build/$s.qemu.log" || true) failed lines; log $build/$s.qemu.log)"
+    echo "cross-armhf: $s $result under qemu-arm in $(( $(date +%s) - start )) s ($(grep -c '^\[  FAILED  \]' "$build/$s.qemu.log" || true) failed lines," \
+      "$(grep -c 'Exec format error\|Which is: 126' "$build/$s.qemu.log" || true) lines of exec failures; log $build/$s.qemu.log)"
   done
   exit $status
 fi
