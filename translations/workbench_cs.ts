@@ -1382,7 +1382,7 @@
     </message>
     <message>
         <source>IF signal</source>
-        <translation>Signál mezifrekvence</translation>
+        <translation>Signál MF</translation>
     </message>
     <message>
         <source>Devices</source>
