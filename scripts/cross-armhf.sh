@@ -87,7 +87,7 @@ echo "cross-armhf: built $build/bin/{lambda-radard,radar-record,radar-export,rad
 if [ "$measure" = 1 ]; then
   x86=${X86_BUILD:-build}/bin/radar-bench
   [ -x "$x86" ] || { echo "cross-armhf: --measure needs the x86 $x86 (RADAR_BUILD_BENCH=ON)" >&2; exit 1; }
-  filter='BM_IfPipeline/(288|2304)$|BM_DriverPipelinedFetch'
+  filter='BM_FftwExecute/(288|2304)$|BM_IfPipeline/(288|2304)$|BM_DriverPipelinedFetch'
   # x86, ARM, x86, ARM: drifts of a busy machine touch both alike; each figure the best of two.
   for round in 1 2; do
     "$x86" --benchmark_filter="$filter" --benchmark_format=json > "$build/measure-x86-$round.json"
@@ -104,7 +104,9 @@ def best(kind, name, key):
             if b["name"].startswith(name):
                 values.append(b[key])
     return max(values)
-rows = [("IF pipeline + detection, 288 samples (frames/s)", "BM_IfPipeline/288", "items_per_second"),
+rows = [("bare FFT, 288 samples (per s)", "BM_FftwExecute/288", "items_per_second"),
+        ("bare FFT, 2304 samples (per s)", "BM_FftwExecute/2304", "items_per_second"),
+        ("IF pipeline + detection, 288 samples (frames/s)", "BM_IfPipeline/288", "items_per_second"),
         ("IF pipeline + detection, 2304 samples (frames/s)", "BM_IfPipeline/2304", "items_per_second"),
         ("server, sim --fast, pipelined FETC:IF? (frames/s)", "BM_DriverPipelinedFetch", "frames_per_s")]
 for label, name, key in rows:
