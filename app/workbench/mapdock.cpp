@@ -124,6 +124,22 @@ void MapDock::buildControls()
     connect(m_remap, &QPushButton::clicked, m_feeder, &MapFeeder::remap);
     connect(m_params, &QPushButton::clicked, this, &MapDock::editParameters);
     connect(m_algorithm, &QComboBox::activated, this, &MapDock::chooseAlgorithm);
+    // The drive is a command to a connected simulator: during a replay or while disconnected
+    // the buttons would only earn a "not connected" message.
+    connect(m_session->client(), &client::RadarClient::stateChanged, this, &MapDock::updateDriveButtons);
+    updateDriveButtons();
+}
+
+void MapDock::updateDriveButtons()
+{
+    const bool connected = m_session->client()->state() == client::RadarClient::State::Connected;
+    m_startDrive->setEnabled(connected);
+    m_stopDrive->setEnabled(connected);
+}
+
+bool MapDock::driveButtonsEnabled() const
+{
+    return m_startDrive->isEnabled() && m_stopDrive->isEnabled();
 }
 
 void MapDock::chooseAlgorithm(int index)

@@ -34,6 +34,7 @@ public:
     widgets::MapView *view() const { return m_view; }
     QString healthText() const;
     QString countsText() const;
+    bool driveButtonsEnabled() const;
 
 private:
     void buildControls();
@@ -41,6 +42,7 @@ private:
     void editParameters();
     void mapperChanged();
     void updateRobot();
+    void updateDriveButtons();
 
     Session *m_session;
     MapFeeder *m_feeder;

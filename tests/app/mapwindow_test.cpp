@@ -185,6 +185,7 @@ TEST(MapWindow, ReplaySaysWhatIsPlayingAndShowsTheStampedAngles)
     const QString text = w.replayPanel()->text();
     EXPECT_TRUE(text.contains("swept.sqlite")) << text.toStdString();
     EXPECT_TRUE(text.contains("Lambda-SIM")) << text.toStdString();
+    EXPECT_FALSE(w.mapDock()->driveButtonsEnabled()) << "a replay has no simulator to drive";
     ASSERT_TRUE(waitFor([&] { return feeder->counters().received >= 40; }, 20000));
     ASSERT_TRUE(waitFor([&] { return w.findChild<widgets::DevicesPanel *>()->poseText().contains("12.5"); }, 5000))
         << w.findChild<widgets::DevicesPanel *>()->poseText().toStdString();
@@ -192,4 +193,21 @@ TEST(MapWindow, ReplaySaysWhatIsPlayingAndShowsTheStampedAngles)
     EXPECT_EQ(feeder->counters().mapped, 40u);
     w.mapDock()->refresh();
     EXPECT_TRUE(w.mapDock()->countsText().contains("40")) << w.mapDock()->countsText().toStdString();
+}
+
+TEST(MapWindow, TheDriveButtonsNeedAConnection)
+{
+    Session session;
+    MapFeeder *feeder = session.enableMap();
+    MainWindow w(&session);
+    w.showMap(feeder);
+    EXPECT_FALSE(w.mapDock()->driveButtonsEnabled()) << "nothing to drive before the connection";
+    Options o;
+    o.source = Options::Source::BuiltInSim;
+    QString error;
+    ASSERT_TRUE(session.start(o, error)) << error.toStdString();
+    ASSERT_TRUE(waitFor([&] { return session.client()->state() == client::RadarClient::State::Connected; }, 15000));
+    EXPECT_TRUE(w.mapDock()->driveButtonsEnabled());
+    session.stop();
+    ASSERT_TRUE(waitFor([&] { return !w.mapDock()->driveButtonsEnabled(); }, 5000)) << "disabled again once the link is gone";
 }
