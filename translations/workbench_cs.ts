@@ -1922,6 +1922,18 @@ Zadejte první řádek jeho souboru s tokenem:</translation>
 <context>
     <name>radar::wizards</name>
     <message>
+        <source>Transmittance</source>
+        <translation>Propustnost</translation>
+    </message>
+    <message>
+        <source>Reflectivity</source>
+        <translation>Odrazivost</translation>
+    </message>
+    <message>
+        <source>Samples measured</source>
+        <translation>Změřené vzorky</translation>
+    </message>
+    <message>
         <source>cannot write the PDF %1</source>
         <translation>PDF %1 nelze zapsat</translation>
     </message>

@@ -103,26 +103,49 @@ void PdfPageFlow::code(const QString &title, const QStringList &lines, int point
 
 void PdfPageFlow::table(const QString &first, const QString &second, const std::vector<std::pair<QString, QString>> &rows, int pointSize)
 {
-    const int labelWidth = m_width * 2 / 5, pad = m_width / 150;
-    auto row = [&](const QString &a, const QString &b, bool bold) {
+    std::vector<QStringList> cells;
+    cells.reserve(rows.size());
+    for (const auto &[a, b] : rows)
+        cells.push_back({a, b});
+    grid({first, second}, cells, pointSize);
+}
+
+void PdfPageFlow::grid(const QStringList &header, const std::vector<QStringList> &rows, int pointSize)
+{
+    const int columns = std::max<int>(1, static_cast<int>(header.size()));
+    const int pad = m_width / 150;
+    std::vector<int> left(static_cast<std::size_t>(columns) + 1, m_width);
+    left[0] = 0;
+    const int labelWidth = columns > 1 ? m_width * 2 / 5 : m_width;
+    for (int c = 1; c < columns; ++c)
+        left[static_cast<std::size_t>(c)] = labelWidth + (m_width - labelWidth) * (c - 1) / (columns - 1);
+    auto row = [&](const QStringList &cells, bool bold) {
         const QFont f = font(pointSize, bold);
         const int flags = Qt::TextWordWrap | Qt::AlignVCenter;
-        const int h = std::max(heightOf(a, f, labelWidth - 2 * pad, flags), heightOf(b, f, m_width - labelWidth - 2 * pad, flags)) + 2 * pad;
+        auto cell = [&](int c) {
+            const auto i = static_cast<std::size_t>(c);
+            return QRect(left[i], m_y, left[i + 1] - left[i], 0);
+        };
+        int h = 0;
+        for (int c = 0; c < columns; ++c)
+            h = std::max(h, heightOf(cells.value(c), f, cell(c).width() - 2 * pad, flags));
+        h += 2 * pad;
         room(h);
         m_p.setFont(f);
         if (bold)
             m_p.fillRect(QRect(0, m_y, m_width, h), QColor(235, 235, 235));
-        m_p.setPen(QColor(170, 170, 170));
-        m_p.drawRect(QRect(0, m_y, labelWidth, h));
-        m_p.drawRect(QRect(labelWidth, m_y, m_width - labelWidth, h));
-        m_p.setPen(Qt::black);
-        m_p.drawText(QRect(pad, m_y + pad, labelWidth - 2 * pad, h - 2 * pad), flags, a);
-        m_p.drawText(QRect(labelWidth + pad, m_y + pad, m_width - labelWidth - 2 * pad, h - 2 * pad), flags, b);
+        for (int c = 0; c < columns; ++c) {
+            const QRect r = cell(c).adjusted(0, 0, 0, h);
+            m_p.setPen(QColor(170, 170, 170));
+            m_p.drawRect(r);
+            m_p.setPen(Qt::black);
+            m_p.drawText(r.adjusted(pad, pad, -pad, -pad), flags, cells.value(c));
+        }
         m_y += h;
     };
-    row(first, second, true);
-    for (const auto &[a, b] : rows)
-        row(a, b, false);
+    row(header, true);
+    for (const QStringList &cells : rows)
+        row(cells, false);
     m_y += m_height / 60;
 }
 

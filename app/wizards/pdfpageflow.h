@@ -27,6 +27,9 @@ public:
     // wraps at any character), kept on one page when they fit on one.
     void code(const QString &title, const QStringList &lines, int pointSize);
     void table(const QString &first, const QString &second, const std::vector<std::pair<QString, QString>> &rows, int pointSize);
+    // The same with any number of columns: the first takes two fifths of the width, the others
+    // share the rest (thesis Table 6.1's material, transmittance, reflectivity).
+    void grid(const QStringList &header, const std::vector<QStringList> &rows, int pointSize);
     void figure(const QString &caption, const QPixmap &picture);
     // The last page's footer.
     void finish();

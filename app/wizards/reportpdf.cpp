@@ -72,6 +72,8 @@ bool writePdfReport(const QString &path, const PdfReport &report, QString &error
             flow.text(report.outcome, 10);
         flow.heading(tr("Results"), 13);
         flow.table(tr("Figure"), tr("Value"), report.rows, 10);
+        if (!report.samples.rows.empty())
+            flow.grid(report.samples.header, report.samples.rows, 10);
         for (const auto &[caption, widget] : report.figures)
             flow.figure(caption, render(widget));
         flow.code(tr("Configuration (CONFigure:ALL?)"), configLines(report.configJson), 7);

@@ -20,6 +20,7 @@ struct PdfReport {
     QString recordingPath;
     QString outcome;                                      // all steps measured, or why it stopped
     SummaryRows rows;
+    SampleTable samples;                                  // materials: thesis Table 6.1
     std::vector<std::pair<QString, QWidget *>> figures;  // caption, widget
 };
 

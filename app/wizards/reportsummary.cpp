@@ -87,10 +87,7 @@ void addRows(SummaryRows &rows, const MaterialsReport &r)
     {
         rows.push_back({tr("Reference (air)"), num(r.referenceDb, 1, QStringLiteral("dBFS"))});
         rows.push_back({tr("Sample / reflector at"), QStringLiteral("%1 m / %2 m").arg(r.sampleM, 0, 'f', 2).arg(r.reflectorM, 0, 'f', 2)});
-        for (const MaterialResult &m : r.samples)
-            rows.push_back({QString::fromStdString(m.name), tr("transmittance %1 dB, reflectivity %2 dB")
-                                                                .arg(m.transmittanceDb, 0, 'f', 1)
-                                                                .arg(m.reflectivityDb, 0, 'f', 1)});
+        rows.push_back({tr("Samples measured"), QString::number(r.samples.size())});
     }
 }
 
@@ -111,6 +108,19 @@ SummaryRows summaryRows(const AnyReport &report)
     SummaryRows rows;
     std::visit([&rows](const auto &r) { addRows(rows, r); }, report);
     return rows;
+}
+
+SampleTable sampleTable(const AnyReport &report)
+{
+    SampleTable t;
+    const auto *m = std::get_if<MaterialsReport>(&report);
+    if (!m)
+        return t;
+    t.header = QStringList{tr("Material"), tr("Transmittance"), tr("Reflectivity")};
+    for (const MaterialResult &s : m->samples)
+        t.rows.push_back({QString::fromStdString(s.name), num(s.transmittanceDb, 1, QStringLiteral("dB")),
+                          num(s.reflectivityDb, 1, QStringLiteral("dB"))});
+    return t;
 }
 
 } // namespace radar::wizards

@@ -6,6 +6,7 @@
 #include "reports.h"
 
 #include <QString>
+#include <QStringList>
 
 #include <utility>
 #include <variant>
@@ -18,5 +19,13 @@ using AnyReport = std::variant<characterization::BeamReport, characterization::R
 using SummaryRows = std::vector<std::pair<QString, QString>>;
 
 SummaryRows summaryRows(const AnyReport &report);
+
+// The materials' values laid out as thesis Table 6.1: one row per sample, its transmittance
+// and its reflectivity in dB. No rows for the other procedures.
+struct SampleTable {
+    QStringList header;
+    std::vector<QStringList> rows;
+};
+SampleTable sampleTable(const AnyReport &report);
 
 } // namespace radar::wizards

@@ -23,6 +23,19 @@ namespace radar::wizards {
 
 using namespace characterization;
 
+namespace {
+QTableWidget *newTable(const QStringList &header)
+{
+    auto *t = new QTableWidget(0, static_cast<int>(header.size()));
+    t->setHorizontalHeaderLabels(header);
+    t->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    t->horizontalHeader()->setStretchLastSection(true);
+    t->verticalHeader()->hide();
+    t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    return t;
+}
+} // namespace
+
 ResultsPage::ResultsPage(WizardContext *context, QWidget *parent) : QWizardPage(parent), m_context(context)
 {
     setTitle(tr("Results"));
@@ -33,12 +46,12 @@ ResultsPage::ResultsPage(WizardContext *context, QWidget *parent) : QWizardPage(
     m_grid = new QWidget;
     new QGridLayout(m_grid);
     layout->addWidget(m_grid, 1);
-    m_table = new QTableWidget(0, 2);
-    m_table->setHorizontalHeaderLabels({tr("Figure"), tr("Value")});
-    m_table->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
-    m_table->horizontalHeader()->setStretchLastSection(true);
-    m_table->verticalHeader()->hide();
-    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    m_table = newTable({tr("Figure"), tr("Value")});
+    // The summary and, for materials, Table 6.1 under it share one cell of the grid.
+    m_tableCell = new QWidget;
+    auto *tables = new QVBoxLayout(m_tableCell);
+    tables->setContentsMargins(0, 0, 0, 0);
+    tables->addWidget(m_table);
     auto *buttons = new QHBoxLayout;
     m_recording = new QLabel;
     m_recording->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -122,7 +135,18 @@ void ResultsPage::build()
         grid->addWidget(w, i / columns, i % columns);
         ++i;
     }
-    grid->addWidget(m_table, i / columns, i % columns);
+    delete m_samples;
+    m_samples = nullptr;
+    const SampleTable samples = wizards::sampleTable(report);
+    if (!samples.rows.empty()) {
+        m_samples = newTable(samples.header);
+        m_samples->setRowCount(static_cast<int>(samples.rows.size()));
+        for (int k = 0; k < m_samples->rowCount(); ++k)
+            for (int c = 0; c < samples.header.size(); ++c)
+                m_samples->setItem(k, c, new QTableWidgetItem(samples.rows[static_cast<std::size_t>(k)].value(c)));
+        m_tableCell->layout()->addWidget(m_samples);
+    }
+    grid->addWidget(m_tableCell, i / columns, i % columns);
     const SummaryRows rows = summaryRows(report);
     m_table->setRowCount(static_cast<int>(rows.size()));
     for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
@@ -152,6 +176,7 @@ bool ResultsPage::exportPdf(const QString &path, QString &error)
     r.recordingPath = m_context->recording->path();
     r.outcome = m_outcome->text();
     r.rows = summaryRows(m_context->report());
+    r.samples = wizards::sampleTable(m_context->report());
     r.figures = m_figures;
     return writePdfReport(path, r, error);
 }

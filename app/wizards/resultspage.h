@@ -31,6 +31,8 @@ public:
     QPushButton *calibrationButton() const { return m_saveCalibration; }
     const std::vector<std::pair<QString, QWidget *>> &figures() const { return m_figures; }
     QTableWidget *table() const { return m_table; }
+    // Materials only (thesis Table 6.1), else nullptr.
+    QTableWidget *sampleTable() const { return m_samples; }
 
 private:
     void build();
@@ -40,6 +42,8 @@ private:
     WizardContext *m_context;
     QWidget *m_grid;
     QTableWidget *m_table;
+    QTableWidget *m_samples = nullptr;
+    QWidget *m_tableCell;
     QLabel *m_recording;
     QLabel *m_outcome;
     QPushButton *m_saveCalibration;

@@ -69,6 +69,22 @@ TEST(ReportLayout, ALongTableContinuesOnTheNextPages)
     EXPECT_LT(flow.y(), pdf.writer.height()); // never below the page's end
 }
 
+TEST(ReportLayout, AThreeColumnTableIsAsTallAsItsTallestCell)
+{
+    PdfFixture pdf;
+    PdfPageFlow flow(pdf.writer, pdf.painter, QStringLiteral("footer"));
+    flow.grid({QStringLiteral("Material"), QStringLiteral("Transmittance"), QStringLiteral("Reflectivity")},
+              {{QStringLiteral("brick"), QStringLiteral("-8.0 dB"), QStringLiteral("-6.0 dB")}}, 10);
+    const int oneLine = flow.y();
+    PdfFixture other;
+    PdfPageFlow wrapped(other.writer, other.painter, QStringLiteral("footer"));
+    // A long text in the narrow last column wraps and makes its row taller.
+    wrapped.grid({QStringLiteral("Material"), QStringLiteral("Transmittance"), QStringLiteral("Reflectivity")},
+                 {{QStringLiteral("brick"), QStringLiteral("-8.0 dB"), QString(QStringLiteral("word ")).repeated(40)}}, 10);
+    EXPECT_GT(wrapped.y(), oneLine);
+    EXPECT_EQ(wrapped.page(), 1);
+}
+
 TEST(ReportLayout, TheErrorHistogramShowsItsOuterBarsWhole)
 {
     characterization::RangeReport r;

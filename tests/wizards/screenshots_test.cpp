@@ -10,6 +10,7 @@
 #include "simserver.h"
 
 #include <QDir>
+#include <QTableWidget>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -33,6 +34,16 @@ void runToResults(ProcedureKind kind, const QString &args)
     ASSERT_TRUE(test::waitFor([&] { return wizard.currentId() == CharacterizeWizard::Results; }, 120000))
         << procedureName(kind).toStdString() << " stuck at page " << wizard.currentId();
     EXPECT_FALSE(wizard.resultsPage()->figures().empty());
+    // Materials: thesis Table 6.1 beside the summary, one row per sample with both values.
+    QTableWidget *samples = wizard.resultsPage()->sampleTable();
+    EXPECT_EQ(samples != nullptr, kind == ProcedureKind::Materials);
+    if (samples) {
+        EXPECT_EQ(samples->columnCount(), 3);
+        EXPECT_GE(samples->rowCount(), 3);
+        for (int r = 0; r < samples->rowCount(); ++r)
+            for (int c = 1; c < 3; ++c)
+                EXPECT_TRUE(samples->item(r, c)->text().endsWith(" dB")) << samples->item(r, c)->text().toStdString();
+    }
     const QString folder = qEnvironmentVariable("RADAR_WIZARD_SCREENSHOTS");
     if (!folder.isEmpty()) {
         QTest::qWait(300); // let the charts lay out
