@@ -59,13 +59,14 @@ namespace {
 // most 3 residualDb), with a prior of `priorViews` views at residualDb, so that a bearing seen by
 // many consistent views beats one seen by few. Returns the misfit in dB^2 (lower is better).
 double misfit(const ViewHistory &history, double px, double py, double levelDb, double psiNow,
-              const BearingOptions &o, int &views)
+              const BearingOptions &o, int &views, double &spread)
 {
     const double tanH = std::tan(o.spanRad);
     const double now = levelDb - beamPatternDb(psiNow, o.halfWidthRad);
     views = 1; // the view being placed
     double b[1024];
     b[0] = now;
+    double lo = psiNow, hi = psiNow;
     const std::size_t cap = sizeof b / sizeof b[0];
     for (std::size_t j = 0; j < history.size() && static_cast<std::size_t>(views) < cap; ++j) {
         const View &v = history.at(j);
@@ -82,8 +83,12 @@ double misfit(const ViewHistory &history, double px, double py, double levelDb, 
         float level;
         if (!v.levelAt(r, level))
             continue;
-        b[views++] = level - beamPatternDb(std::atan(t), o.halfWidthRad);
+        const double psi = std::atan(t);
+        lo = std::min(lo, psi);
+        hi = std::max(hi, psi);
+        b[views++] = level - beamPatternDb(psi, o.halfWidthRad);
     }
+    spread = hi - lo;
     // The level A the views agree on: their median (robust to the views that saw nothing).
     std::nth_element(b, b + views / 2, b + views);
     const double a = b[views / 2];
@@ -104,11 +109,17 @@ BearingFit fitBearing(const ViewHistory &history, const SensorPose &pose, double
     const int n = 2 * half + 1;
     scores.assign(static_cast<std::size_t>(n), 0.0);
     std::vector<int> views(static_cast<std::size_t>(n), 0);
-    int best = half;
+    std::vector<double> spread(static_cast<std::size_t>(n), 0.0);
     for (int k = 0; k < n; ++k) {
         const double psi = (k - half) * o.stepRad;
         const double px = pose.x + r * std::cos(heading + psi), py = pose.y + r * std::sin(heading + psi);
-        scores[k] = -misfit(history, px, py, levelDb, psi, o, views[k]);
+        scores[k] = -misfit(history, px, py, levelDb, psi, o, views[k], spread[k]);
+    }
+    // The best candidate only once every score is known: compared while scoring, the clockwise
+    // candidates (k < half) met the boresight's score before it was computed (0, better than
+    // any misfit), so an echo right of the boresight was always put on it.
+    int best = half;
+    for (int k = 0; k < n; ++k) {
         // Ties go to the candidate nearest the boresight, where the beam is strongest.
         if (scores[k] > scores[best] || (scores[k] == scores[best] && std::abs(k - half) < std::abs(best - half)))
             best = k;
@@ -119,6 +130,7 @@ BearingFit fitBearing(const ViewHistory &history, const SensorPose &pose, double
     fit.atEdge = n > 1 && (best == 0 || best == n - 1);
     fit.agreement = scores[best];
     fit.views = views[best];
+    fit.spreadRad = spread[best];
     double offset = 0;
     if (best > 0 && best < n - 1) {
         // Sub-step refinement: the vertex of the parabola through the best and its neighbours.

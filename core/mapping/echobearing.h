@@ -64,6 +64,8 @@ struct BearingFit {
     double lowRad = 0, highRad = 0; // candidates about as good as the best (the ambiguity)
     double agreement = 0;    // minus the best candidate's misfit (dB^2)
     int views = 0;           // views that had the best candidate in their beam
+    double spreadRad = 0;    // ... and the spread of its offsets in them (how much of the beam
+                             // pattern the views sampled: what pins a point's bearing down)
     bool atEdge = false;     // the best candidate is the outermost: the source lies beyond
 };
 

@@ -308,7 +308,10 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
             const BearingFit fit = fitBearing(m_history, m.pose, t->rangeM, t->levelDb, m_bearing, m_scores);
             // Placed at its bearing only where enough views had it in their beam and they agree
             // better than the prior does (misfit below residualDb^2).
-            const bool agreed = !(fit.atEdge || fit.views < P.focusMinViews || -fit.agreement >= P.focusResidualDb * P.focusResidualDb);
+            // The views must also have seen it across a half width of the beam: a few views a
+            // degree apart read the pattern's top only, where any bearing fits about as well.
+            const bool agreed = !(fit.atEdge || fit.views < P.focusMinViews || fit.spreadRad < m_bearing.halfWidthRad
+                                  || -fit.agreement >= P.focusResidualDb * P.focusResidualDb);
             const double level = std::clamp((t->levelDb - m_refDb) / P.focusLevelSpanDb, 0.1, 1.0);
             // An extended surface answers where the boresight meets it, by its specular lobe at
             // that incidence (thesis 6.2.2), and its level peaks where the boresight is normal

@@ -90,13 +90,50 @@ TEST(EchoBearing, BeamPatternIsHalfPowerAtTheHalfWidth)
     EXPECT_NEAR(beamPatternDb(-2 * 0.2269, 0.2269), -12.041, 1e-3);
 }
 
+TEST(EchoBearing, FitsATargetOnEitherSideOfTheBoresight)
+{
+    // Hand-made views of a point at 5 m, bearing 0, read exactly by the beam pattern: a floor
+    // of -60 dB and the point's bin at -20 dB + G(offset). Views every 2 deg from `from` to the
+    // current heading, which is 6 deg to one side or the other: the fit must find bearing 0
+    // (offset -6 or +6 deg from the boresight) on both sides, not the boresight.
+    const double binM = 0.05, r = 5.0, h = 13.0 * kDeg;
+    auto profile = [&](double headingDeg) {
+        std::vector<float> db(600, -60.0f);
+        const int bin = static_cast<int>(std::lround(r / binM));
+        db[bin] = static_cast<float>(-20.0 + beamPatternDb(-headingDeg * kDeg, h));
+        return db;
+    };
+    for (double sign : {1.0, -1.0}) {
+        ViewHistory history(48, 1.0 * kDeg, 0.02);
+        for (double heading = sign * 20.0; sign * heading > 6.5; heading -= sign * 2.0)
+            history.offer({0, 0, 1, heading}, profile(heading), binM, 16, 500);
+        const SensorPose now{0, 0, 1, sign * 6.0};
+        std::vector<double> scores;
+        const BearingFit fit = fitBearing(history, now, r, -20.0 + beamPatternDb(-now.headingDeg * kDeg, h), BearingOptions{}, scores);
+        EXPECT_NEAR(fit.bearingRad / kDeg, -sign * 6.0, 0.5) << "boresight at " << now.headingDeg;
+        EXPECT_FALSE(fit.atEdge);
+        EXPECT_EQ(fit.views, 8); // the views at 20, 18, ..., 8 deg and the current one
+        // They saw the point at offsets from 20 to 6 deg: 14 deg of the pattern, more than the
+        // half width the mapper asks for before it places an echo off the boresight.
+        EXPECT_NEAR(fit.spreadRad / kDeg, 14.0, 0.01);
+    }
+    // Only the last three of those views: 4 deg of the pattern's top, too little to place.
+    ViewHistory few(48, 1.0 * kDeg, 0.02);
+    for (double heading : {12.0, 10.0, 8.0})
+        few.offer({0, 0, 1, heading}, profile(heading), binM, 16, 500);
+    std::vector<double> scores;
+    const BearingFit fit = fitBearing(few, {0, 0, 1, 6.0}, r, -20.0 + beamPatternDb(-6.0 * kDeg, h), BearingOptions{}, scores);
+    EXPECT_EQ(fit.views, 4);
+    EXPECT_NEAR(fit.spreadRad / kDeg, 6.0, 0.01);
+}
+
 TEST(EchoBearing, PointTargetBearingFromASimulatedSweepWithin1Deg)
 {
     // A reflector at 14.04 deg, 4.12 m; the beam sweeps across it at 20 deg/s, 250 frames/s,
     // both ways. Each echo seen near the boresight (where it is detected well) is placed
     // at the bearing where its level peaks, within 1 deg, though the beam is 26 deg wide.
     const double truth = std::atan2(1.0, 4.0) / kDeg;
-    for (int dir : {1}) {
+    for (int dir : {1, -1}) {
         ReflectorSweep sweep(4.0, 1.0);
         FocusedMapper mapper(MappingParams{});
         std::string error;
@@ -108,8 +145,7 @@ TEST(EchoBearing, PointTargetBearingFromASimulatedSweepWithin1Deg)
             ASSERT_TRUE(mapper.integrate(sweep.measure(pose, i / 250.0), error)) << error;
             bool found = false;
             const double b = placedBearingDeg(mapper, pose, std::hypot(4.0, 1.0), found);
-            // While the beam approaches it (see docs/mapping.md: once the boresight has passed
-            // the target, the fit still follows the boresight, a known weakness).
+            // While the beam approaches it (the next test checks it on both sides).
             if (found && dir * (truth - heading) > 0.5 && std::abs(heading - truth) < 8.0) {
                 worst = std::max(worst, std::abs(b - truth));
                 ++checked;
@@ -161,10 +197,12 @@ TEST(FocusedMapper, ATurnInPlaceCountsOneViewPerStep)
     EXPECT_GT(occupancyAt(a, 4.0, 0.0), 0.65);
 }
 
-// Known weakness (docs/mapping.md): once the boresight has passed the target the fit follows
-// the boresight (errors up to 7 deg), for either sweep direction. Enable to reproduce.
-TEST(EchoBearing, DISABLED_PointTargetBearingAfterTheBoresightPassedIt)
+TEST(EchoBearing, PointTargetBearingAfterTheBoresightPassedIt)
 {
+    // The sweep of the test above the other way, checked on both sides of the target: the fit
+    // used to pick its best candidate while scoring, so every candidate clockwise of the
+    // boresight lost to the boresight's not yet computed score and a target right of the
+    // boresight was put on it (errors up to 7 deg here, 17 deg at the start of the sweep).
     const double truth = std::atan2(1.0, 4.0) / kDeg;
     ReflectorSweep sweep(4.0, 1.0);
     FocusedMapper mapper(MappingParams{});
@@ -315,9 +353,10 @@ TEST(FocusedMapper, MissesBehindTheLastEchoClearAFalseEchoButFreeNothing)
         }
         const MapSnapshot s = mapper->snapshot();
         ghost[k] = maxOccupancy(s, 4.7, 5.2, -0.6, 0.6);
-        if (k == 0)
+        if (k == 0) {
             for (double x : {4.0, 5.0, 6.0})
                 EXPECT_GT(occupancyAt(s, x, 0.0), 0.196) << x; // not free
+        }
     }
     EXPECT_LT(ghost[0], 0.65);
     EXPECT_GT(ghost[1], 0.65);
