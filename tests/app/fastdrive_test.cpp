@@ -13,6 +13,7 @@
 
 #include <QTemporaryDir>
 
+#include "samemap.h"
 #include "waitfor.h"
 
 #include <gtest/gtest.h>
@@ -27,13 +28,15 @@ using radar::test::waitFor;
 namespace {
 
 // A reader slower than the simulator for sure, whatever the machine: the GUI thread spends
-// this long on every frame (as the plots do under load).
+// this long on every frame (as the plots do under load). 2 ms caps it at 500 frames/s; the
+// simulator makes 8,000-27,000 frames/s on an idle machine, and under a parallel build a
+// 0.4 ms sink (2,500 frames/s) once kept up with it, so nothing was held back.
 class SlowSink : public widgets::FrameSink {
 public:
     void setConfiguration(const RadarConfig &, std::uint32_t, const DerivedParams &) override {}
     void pushFrames(const std::vector<Frame> &frames) override
     {
-        std::this_thread::sleep_for(std::chrono::microseconds(400) * frames.size());
+        std::this_thread::sleep_for(std::chrono::microseconds(2000) * frames.size());
     }
 };
 
@@ -82,20 +85,10 @@ TEST(FastDrive, EveryFrameTheServerAcquiredIsMappedAsRadarMapMapsItsRecording)
     mapapp::InputStats inputs;
     std::string why;
     ASSERT_TRUE(mapapp::mapRecording(path.toStdString(), true, *batch, inputs, why)) << why;
-    const mapping::MapSnapshot a = feeder->mapper()->snapshot(), b = batch->snapshot();
-    EXPECT_EQ(a.measurements, b.measurements) << "the recording holds the frames the map got";
-    EXPECT_EQ(a.measurements, c.mapped);
-    ASSERT_EQ(a.width, b.width);
-    ASSERT_EQ(a.height, b.height);
-    ASSERT_EQ(a.originX, b.originX);
-    ASSERT_EQ(a.originY, b.originY);
-    std::size_t differ = 0, occupied = 0;
-    for (std::size_t i = 0; i < a.cells(); ++i) {
-        differ += a.occupancy[i] != b.occupancy[i] || a.directions[i] != b.directions[i];
-        occupied += b.occupancy[i] > 0.65f;
-    }
-    EXPECT_EQ(differ, 0u) << "of " << a.cells() << " cells";
-    EXPECT_GT(occupied, 50u) << "the corridor's walls are in the map";
+    const mapping::MapSnapshot live = feeder->mapper()->snapshot();
+    EXPECT_EQ(live.measurements, c.mapped);
+    // The recording holds the frames the map got.
+    test::expectSameMap(live, batch->snapshot(), 50);
 }
 
 // Without a reader nothing waits: pacing follows readers, never holds acquisition by itself.

@@ -13,6 +13,7 @@
 
 #include <QTemporaryDir>
 
+#include "samemap.h"
 #include "waitfor.h"
 
 #include <gtest/gtest.h>
@@ -99,19 +100,7 @@ TEST(MapFeeder, ReplayedRecordingMapsCellForCellAsRadarMapRecording)
     ASSERT_TRUE(mapapp::mapRecording(path, true, *batch, stats, why)) << why;
     EXPECT_EQ(stats.skipped, 9u);
 
-    const mapping::MapSnapshot a = feeder.mapper()->snapshot(), b = batch->snapshot();
-    EXPECT_EQ(a.measurements, b.measurements);
-    ASSERT_EQ(a.originX, b.originX);
-    ASSERT_EQ(a.originY, b.originY);
-    ASSERT_EQ(a.width, b.width);
-    ASSERT_EQ(a.height, b.height);
-    std::size_t differ = 0, occupied = 0;
-    for (std::size_t i = 0; i < a.cells(); ++i) {
-        differ += a.occupancy[i] != b.occupancy[i] || a.directions[i] != b.directions[i];
-        occupied += b.occupancy[i] > 0.65f;
-    }
-    EXPECT_EQ(differ, 0u) << "of " << a.cells() << " cells";
-    EXPECT_GT(occupied, 100u) << "the corridor's walls are in the map";
+    test::expectSameMap(feeder.mapper()->snapshot(), batch->snapshot(), 100);
 }
 
 TEST(MapFeeder, RangeLimitsComeFromTheDerivedParameters)

@@ -14,9 +14,10 @@
 using namespace radar::mapping;
 using namespace radar::mapping::test;
 
-TEST(MapQuality, PerfectAndEmptyMaps)
+namespace {
+// 4 m x 4 m of unknown cells, 0.1 m each: x from 0 to 4 m, y from -2 to 2 m.
+MapSnapshot unknownMap()
 {
-    const GroundTruth truth = {wall(2.0, -1.0, 2.0, 1.0)};
     MapSnapshot s;
     s.resolution = 0.1;
     s.originX = 0;
@@ -25,14 +26,28 @@ TEST(MapQuality, PerfectAndEmptyMaps)
     s.height = 40;
     s.occupancy.assign(s.cells(), 0.5f);
     s.directions.assign(s.cells(), 1);
+    return s;
+}
+
+// The wall x = 2, -1 < y < 1 drawn as occupied cells.
+void markWallAtX2(MapSnapshot &s)
+{
+    for (int row = 0; row < s.height; ++row)
+        s.occupancy[s.index(20, row)] = s.cellCentreY(row) > -1 && s.cellCentreY(row) < 1 ? 0.9f : 0.5f;
+}
+} // namespace
+
+TEST(MapQuality, PerfectAndEmptyMaps)
+{
+    const GroundTruth truth = {wall(2.0, -1.0, 2.0, 1.0)};
+    MapSnapshot s = unknownMap();
     const std::vector<SensorPose> drive = {{0.0, 0.0, 1.0, 0.0}};
     MapQuality q = evaluateMap(s, truth, drive);
     EXPECT_EQ(q.occupiedCells, 0);
     EXPECT_DOUBLE_EQ(q.recall, 0.0);
     // Seen from (0, 0) within the beam (+-13 deg): |y| <= 2 tan 13 = 0.462 m of the 2 m wall.
     EXPECT_NEAR(q.seeableSamples * 0.05, 2 * 2.0 * std::tan(13.0 * std::numbers::pi / 180.0), 0.1);
-    for (int row = 0; row < s.height; ++row)
-        s.occupancy[s.index(20, row)] = s.cellCentreY(row) > -1 && s.cellCentreY(row) < 1 ? 0.9f : 0.5f;
+    markWallAtX2(s);
     s.occupancy[s.index(5, 5)] = 0.9f; // one false cell far from the wall
     q = evaluateMap(s, truth, drive);
     EXPECT_DOUBLE_EQ(q.recall, 1.0);
@@ -46,16 +61,8 @@ TEST(MapQuality, AReflectorMappedIsATrueCellNotAFalseOne)
     // reflector is not a surface, so recall (of the wall) does not change; before the scene's
     // reflectors reached the evaluation the reflector's cell counted as false.
     const GroundTruth truth = {wall(2.0, -1.0, 2.0, 1.0)};
-    MapSnapshot s;
-    s.resolution = 0.1;
-    s.originX = 0;
-    s.originY = -20;
-    s.width = 40;
-    s.height = 40;
-    s.occupancy.assign(s.cells(), 0.5f);
-    s.directions.assign(s.cells(), 1);
-    for (int row = 0; row < s.height; ++row)
-        s.occupancy[s.index(20, row)] = s.cellCentreY(row) > -1 && s.cellCentreY(row) < 1 ? 0.9f : 0.5f;
+    MapSnapshot s = unknownMap();
+    markWallAtX2(s);
     s.occupancy[s.index(10, 35)] = 0.9f; // the cell at (1.05, 1.55)
     const std::vector<SensorPose> drive = {{0.0, 0.0, 1.0, 0.0}};
     QualityOptions o;
