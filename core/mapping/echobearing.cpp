@@ -59,9 +59,8 @@ namespace {
 // most 3 residualDb), with a prior of `priorViews` views at residualDb, so that a bearing seen by
 // many consistent views beats one seen by few. Returns the misfit in dB^2 (lower is better).
 double misfit(const ViewHistory &history, double px, double py, double levelDb, double psiNow,
-              const BearingOptions &o, int &views, double &spread)
+              const BearingOptions &o, double tanH, int &views, double &spread)
 {
-    const double tanH = std::tan(o.spanRad);
     const double now = levelDb - beamPatternDb(psiNow, o.halfWidthRad);
     views = 1; // the view being placed
     double b[1024];
@@ -108,12 +107,17 @@ BearingFit fitBearing(const ViewHistory &history, const SensorPose &pose, double
     const int half = std::max(0, static_cast<int>(std::floor(o.spanRad / o.stepRad + 1e-9)));
     const int n = 2 * half + 1;
     scores.assign(static_cast<std::size_t>(n), 0.0);
-    std::vector<int> views(static_cast<std::size_t>(n), 0);
-    std::vector<double> spread(static_cast<std::size_t>(n), 0.0);
+    // Scratch kept per thread: the fit runs up to focusMaxTargets times a frame, and two
+    // allocations each were a visible share of a frame's cost.
+    thread_local std::vector<int> views;
+    thread_local std::vector<double> spread;
+    views.assign(static_cast<std::size_t>(n), 0);
+    spread.assign(static_cast<std::size_t>(n), 0.0);
+    const double tanH = std::tan(o.spanRad);
     for (int k = 0; k < n; ++k) {
         const double psi = (k - half) * o.stepRad;
         const double px = pose.x + r * std::cos(heading + psi), py = pose.y + r * std::sin(heading + psi);
-        scores[k] = -misfit(history, px, py, levelDb, psi, o, views[k], spread[k]);
+        scores[k] = -misfit(history, px, py, levelDb, psi, o, tanH, views[k], spread[k]);
     }
     // The best candidate only once every score is known: compared while scoring, the clockwise
     // candidates (k < half) met the boresight's score before it was computed (0, better than

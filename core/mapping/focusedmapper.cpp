@@ -88,7 +88,8 @@ void FocusedMapper::findTargets(const ProfileInterpreter &profile)
     m_refDb = -200;
     if (last < first)
         return;
-    std::vector<float> levels(m.db.begin() + first, m.db.begin() + last + 1);
+    std::vector<float> &levels = m_levels; // reused: no allocation per frame
+    levels.assign(m.db.begin() + first, m.db.begin() + last + 1);
     std::nth_element(levels.begin(), levels.begin() + levels.size() / 2, levels.end());
     m_refDb = levels[levels.size() / 2];
     // Echo zones for the free carve: the targets, and any run of bins that reads strong even
@@ -144,6 +145,10 @@ void FocusedMapper::buildFreeTable(const ProfileInterpreter &, double rEnd)
     m_freeFloor.assign(static_cast<std::size_t>(count), 0.0f);
     const double pass = std::pow(10.0, P.focusPassDb / 10.0), margin = P.focusFreeMarginM;
     const int N = static_cast<int>(m_zones.size());
+    // The two powers depend only on how many echoes were passed: computed once per count
+    // (the same calls with the same arguments, so the same values as per entry).
+    m_passF.assign(static_cast<std::size_t>(N) + 1, -1.0);
+    m_passW.assign(static_cast<std::size_t>(N) + 1, 0.0);
     for (int e = 0; e < count; ++e) {
         const double d = e * m_freeStep;
         if (d < P.rangeMinM || d > rEnd)
@@ -160,8 +165,12 @@ void FocusedMapper::buildFreeTable(const ProfileInterpreter &, double rEnd)
         // A surface behind k echoes would still have answered, through tau^k of the power: its
         // absence weighs by the one-way share (exp 1/2) and behind the last echo a little more
         // (nothing nearer can explain it), but the bound stays tau^k of the free bound.
-        const double f = std::pow(pass, passed);
-        const double weight = std::pow(f, P.focusFreeThroughExp) * (beyond ? P.focusFreeBeyondScale : 1.0);
+        if (m_passF[passed] < 0) {
+            m_passF[passed] = std::pow(pass, passed);
+            m_passW[passed] = std::pow(m_passF[passed], P.focusFreeThroughExp);
+        }
+        const double f = m_passF[passed];
+        const double weight = m_passW[passed] * (beyond ? P.focusFreeBeyondScale : 1.0);
         m_freeW[e] = static_cast<float>(P.focusFreeLogOdds * std::min(1.0, weight));
         m_freeFloor[e] = static_cast<float>(m_lMin * f);
     }
@@ -192,15 +201,18 @@ void FocusedMapper::carveFree(const BeamShape &beam)
             const int e = static_cast<int>(d * invStep + 0.5f);
             if (e >= entries || m_freeW[e] <= 0.0f)
                 continue;
+            // A cell already at its floor stays there: skip the normal's weight (most cells of
+            // a well-seen room are).
+            const float floor = m_freeFloor[e];
+            if (!(L[c] > floor))
+                continue;
             float w = m_freeW[e] * nu;
             const float n2 = nx[c] * nx[c] + ny[c] * ny[c];
             if (n2 > 0.0f) {
                 const float cs = std::abs(nx[c] * dx + ny[c] * dy) / (d * std::sqrt(n2));
                 w *= m_dirWeight[static_cast<int>(std::min(cs, 1.0f) * kDirSteps)];
             }
-            const float floor = m_freeFloor[e];
-            if (L[c] > floor)
-                L[c] = std::max(L[c] - w, floor);
+            L[c] = std::max(L[c] - w, floor);
         }
     });
 }
@@ -232,9 +244,17 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
     float *L = m_grid.occupancy().data(), *nx = m_grid.normalX().data(), *ny = m_grid.normalY().data();
     std::uint16_t *seen = m_grid.scanned().data();
     const double hit = m_params.focusHitLogOdds * weight;
+    // Cells outside the ring |d - range| < 2.51 sr weigh below exp(-0.5 * 2.51^2) < 0.05 and
+    // are skipped below anyway: rejected on the squared distance before hypot and atan2 (the
+    // box around a wide arc is mostly outside the ring).
+    const double ringIn = std::max(0.0, t.rangeM - 2.51 * sr), ringOut = t.rangeM + 2.51 * sr;
+    const double ringIn2 = ringIn * ringIn, ringOut2 = ringOut * ringOut;
     for (int cy = cy0; cy <= cy1; ++cy)
         for (int cx = cx0; cx <= cx1; ++cx) {
             const double dx = (cx + 0.5) * res - beam.sx, dy = (cy + 0.5) * res - beam.sy;
+            const double d2 = dx * dx + dy * dy;
+            if (d2 < ringIn2 || d2 > ringOut2)
+                continue;
             const double d = std::hypot(dx, dy);
             if (d <= 0)
                 continue;
@@ -298,7 +318,8 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
     m_placed.clear();
     if (m_nu > 0) {
         // The strongest targets first; weak ones beyond focusMaxTargets are left unplaced.
-        std::vector<const Target *> order;
+        std::vector<const Target *> &order = m_order;
+        order.clear();
         for (const Target &t : m_targets)
             order.push_back(&t);
         std::sort(order.begin(), order.end(), [](const Target *a, const Target *b) { return a->levelDb > b->levelDb; });

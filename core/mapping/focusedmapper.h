@@ -55,6 +55,9 @@ private:
     double m_refDb = -200;
     std::vector<Placed> m_placed;
     std::vector<double> m_scores;
+    std::vector<float> m_levels;              // scratch of findTargets
+    std::vector<const Target *> m_order;      // scratch of update
+    std::vector<double> m_passF, m_passW;     // buildFreeTable's powers per echoes passed
     std::vector<float> m_freeW, m_freeFloor, m_dirWeight; // per range step; per |cos phi| step
     double m_freeStep = 0;
     double m_nu = 1;
