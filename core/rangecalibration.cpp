@@ -260,4 +260,22 @@ void calibrateProfile(const std::vector<float> &db, double binM, const RangeCali
     }
 }
 
+std::vector<std::string> rangeCalibrationMismatch(const RangeCalibration &calibration, const nlohmann::json &current)
+{
+    // What only decides which peaks are reported, not where they are.
+    static const char *const kNotRange[] = {"config_id",   "step",           "detector_mode", "threshold_db", "cfar_kind",
+                                            "guard_cells", "training_cells", "pfa",           "os_rank",      "band_only"};
+    std::vector<std::string> keys;
+    if (!calibration.config.is_object() || !current.is_object())
+        return keys;
+    for (const auto &[key, value] : calibration.config.items()) {
+        if (std::find(std::begin(kNotRange), std::end(kNotRange), key) != std::end(kNotRange))
+            continue;
+        const auto it = current.find(key);
+        if (it != current.end() && *it != value)
+            keys.push_back(key);
+    }
+    return keys;
+}
+
 } // namespace radar

@@ -62,6 +62,12 @@ bool saveRangeCalibration(const std::string &path, const RangeCalibration &calib
 bool rangeCalibrationFromReport(const nlohmann::json &report, const std::string &date, RangeCalibration &out,
                                 std::string &error);
 
+// The keys of `current` (a configuration in CONFigure:ALL?'s form) that shape the range axis
+// (sweep, ADC, processing) and differ from the configuration the calibration was measured
+// with: a fit of one sweep says little about another. Detector settings do not count; empty
+// when all agree or the calibration names no configuration.
+std::vector<std::string> rangeCalibrationMismatch(const RangeCalibration &calibration, const nlohmann::json &current);
+
 // Now as ISO 8601 UTC ("2026-12-15T10:02:11Z"), for "date".
 std::string utcTimestampNow();
 

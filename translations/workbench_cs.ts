@@ -1629,6 +1629,10 @@
         <translation>Kalibrace vzdálenosti: měřítko %1, posun %2 m</translation>
     </message>
     <message>
+        <source> (measured with another configuration: %1)</source>
+        <translation> (změřena s jinou konfigurací: %1)</translation>
+    </message>
+    <message>
         <source>Target ranges are corrected with %1 (%2, measured %3 on %4); spectra stay raw.</source>
         <translation>Vzdálenosti cílů se opravují podle %1 (%2, změřeno %3 na %4); spektra zůstávají nezměněná.</translation>
     </message>

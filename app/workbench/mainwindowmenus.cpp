@@ -6,6 +6,8 @@
 #include "rangecalibrationcontrol.h"
 #include "session.h"
 
+#include "configjson.h"
+
 #include "connectionpanel.h"
 #include "livedata.h"
 #include "profileview.h"
@@ -65,8 +67,12 @@ void MainWindow::buildMenus()
 
     radar::wizards::installCharacterizeMenu(this, m_session->client(), m_session->embedded());
     // The menu just added: its range calibration entries, applied to the live targets.
-    (new RangeCalibrationControl(m_session->data(), m_session->map(), statusBar(), this))
-        ->addActions(menuBar()->actions().constLast()->menu());
+    auto *calibration = new RangeCalibrationControl(m_session->data(), m_session->map(), statusBar(), this);
+    calibration->addActions(menuBar()->actions().constLast()->menu());
+    connect(m_session, &Session::serverConfigChanged, calibration,
+            [calibration](const RadarConfig &c, quint32, const DerivedParams &) { calibration->setRadarConfig(toJson(c)); });
+    if (m_session->serverConfig())
+        calibration->setRadarConfig(toJson(*m_session->serverConfig()));
     QMenu *help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&User guide"), QKeySequence(Qt::Key_F1), this, &MainWindow::showGuide);
     help->addAction(tr("&About"), this, &MainWindow::showAbout);

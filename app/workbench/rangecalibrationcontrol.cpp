@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
+#include <QStringList>
 
 namespace radar::workbench {
 namespace {
@@ -76,8 +77,27 @@ QString RangeCalibrationControl::statusText() const
         return {};
     // In the user's locale, as the other figures of the window (Czech: 1,0200).
     const QLocale locale;
-    return tr("Range calibration: scale %1, offset %2 m")
-        .arg(locale.toString(m_calibration->scale, 'f', 4), locale.toString(m_calibration->offsetM, 'f', 3));
+    QString text = tr("Range calibration: scale %1, offset %2 m")
+                       .arg(locale.toString(m_calibration->scale, 'f', 4), locale.toString(m_calibration->offsetM, 'f', 3));
+    const std::vector<std::string> keys = mismatch();
+    if (!keys.empty()) {
+        QStringList names;
+        for (const std::string &k : keys)
+            names << QString::fromStdString(k);
+        text += tr(" (measured with another configuration: %1)").arg(names.join(QStringLiteral(", ")));
+    }
+    return text;
+}
+
+std::vector<std::string> RangeCalibrationControl::mismatch() const
+{
+    return m_calibration ? rangeCalibrationMismatch(*m_calibration, m_radarConfig) : std::vector<std::string>{};
+}
+
+void RangeCalibrationControl::setRadarConfig(const nlohmann::json &config)
+{
+    m_radarConfig = config;
+    showStatus();
 }
 
 void RangeCalibrationControl::apply()
@@ -90,8 +110,7 @@ void RangeCalibrationControl::apply()
         if (m_map->setSettings(s, ignored))
             m_map->remap(); // the frames so far, on the calibrated axis
     }
-    m_label->setText(statusText());
-    m_label->setVisible(m_calibration.has_value());
+    showStatus();
     if (m_calibration) {
         m_label->setToolTip(tr("Target ranges are corrected with %1 (%2, measured %3 on %4); spectra stay raw.")
                                 .arg(m_path, QString::fromStdString(m_calibration->summary()),
@@ -100,6 +119,14 @@ void RangeCalibrationControl::apply()
     if (m_clear)
         m_clear->setEnabled(m_calibration.has_value());
     emit changed();
+}
+
+void RangeCalibrationControl::showStatus()
+{
+    m_label->setText(statusText());
+    m_label->setVisible(m_calibration.has_value());
+    // Amber, as a stale pose: applied, but perhaps not right for this sweep.
+    m_label->setStyleSheet(mismatch().empty() ? QString() : QStringLiteral("color: #c07000"));
 }
 
 void RangeCalibrationControl::chooseFile()

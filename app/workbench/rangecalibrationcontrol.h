@@ -12,6 +12,8 @@
 #include <QString>
 
 #include <optional>
+#include <string>
+#include <vector>
 
 class QAction;
 class QLabel;
@@ -44,6 +46,10 @@ public:
     const std::optional<RangeCalibration> &calibration() const { return m_calibration; }
     QString path() const { return m_path; }
     QString statusText() const; // the status bar's text, empty when none is applied
+    // The radar's configuration now (CONFigure:ALL?'s form): the status bar warns when the
+    // calibration was measured with another sweep or processing.
+    void setRadarConfig(const nlohmann::json &config);
+    std::vector<std::string> mismatch() const;
 
 signals:
     void changed();
@@ -51,6 +57,7 @@ signals:
 private:
     void chooseFile();
     void apply();
+    void showStatus();
 
     widgets::LiveData *m_data;
     MapFeeder *m_map;
@@ -60,6 +67,7 @@ private:
     QAction *m_clear = nullptr;
     std::optional<RangeCalibration> m_calibration;
     QString m_path;
+    nlohmann::json m_radarConfig = nlohmann::json::object();
 };
 
 } // namespace radar::workbench

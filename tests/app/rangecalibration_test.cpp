@@ -8,6 +8,8 @@
 #include "mapfeeder.h"
 #include "session.h"
 
+#include "configjson.h"
+
 #include <QAction>
 #include <QFile>
 #include <QLabel>
@@ -140,4 +142,30 @@ TEST(RangeCalibrationControl, TheMainWindowsCharacterizeMenuHasLoadAndClear)
     EXPECT_TRUE(characterize->title().contains("Characterize")) << characterize->title().toStdString();
     EXPECT_NE(characterize->findChild<QAction *>(QStringLiteral("clearRangeCalibration")), nullptr);
     EXPECT_NE(w.findChild<RangeCalibrationControl *>(QStringLiteral("RangeCalibrationControl")), nullptr);
+}
+
+TEST(RangeCalibrationControl, WarnsWhenTheRadarRunsAnotherConfiguration)
+{
+    QTemporaryDir dir;
+    QSettings().remove(QStringLiteral("rangeCalibration/path"));
+    widgets::LiveData data;
+    QMainWindow w;
+    RangeCalibrationControl control(&data, nullptr, w.statusBar(), &w);
+    RadarConfig measured;
+    RangeCalibration c;
+    c.scale = 1.01;
+    c.date = "2026-12-15T10:00:00Z";
+    c.server = "test";
+    c.config = toJson(measured, 1);
+    QString error;
+    ASSERT_TRUE(control.load(writeFile(dir, "cal.json", rangeCalibrationText(c)), error)) << error.toStdString();
+    control.setRadarConfig(toJson(measured, 7));
+    EXPECT_TRUE(control.mismatch().empty());
+    EXPECT_FALSE(control.statusText().contains("another configuration"));
+    RadarConfig other = measured;
+    other.adc.samples *= 2;
+    control.setRadarConfig(toJson(other, 8));
+    ASSERT_EQ(control.mismatch(), (std::vector<std::string>{"samples"}));
+    EXPECT_TRUE(statusLabel(w)->text().contains("another configuration: samples")) << statusLabel(w)->text().toStdString();
+    control.clear();
 }

@@ -224,3 +224,21 @@ TEST(RangeCalibration, FromARangeReportOnlyWithAUsableFit)
     EXPECT_NE(error.find("\"scale\""), std::string::npos) << error;
     EXPECT_DOUBLE_EQ(c.scale, 1.003) << "a refused report changes nothing";
 }
+
+TEST(RangeCalibration, MismatchNamesTheRangeKeysThatDifferAndNotTheDetectors)
+{
+    RangeCalibration c = sample();
+    c.config = {{"config_id", 3}, {"slope", 100}, {"samples", 1024}, {"window", "hann"}, {"threshold_db", 12.0}};
+    EXPECT_TRUE(rangeCalibrationMismatch(c, c.config).empty());
+    nlohmann::json now = c.config;
+    now["config_id"] = 9;        // another id of the same configuration
+    now["threshold_db"] = 20.0;  // detection only
+    EXPECT_TRUE(rangeCalibrationMismatch(c, now).empty());
+    now["slope"] = 120;
+    now["samples"] = 2048;
+    EXPECT_EQ(rangeCalibrationMismatch(c, now), (std::vector<std::string>{"samples", "slope"}));
+    now["samples"] = 1024.0; // the same number written as a float
+    EXPECT_EQ(rangeCalibrationMismatch(c, now), (std::vector<std::string>{"slope"}));
+    c.config = nlohmann::json::object(); // a calibration that names no configuration
+    EXPECT_TRUE(rangeCalibrationMismatch(c, now).empty());
+}
