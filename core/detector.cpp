@@ -109,7 +109,7 @@ Target Detector::refine(const Spectrum &s, int k) const
                                         : m_refiner.refinePower(s.power, k);
     Target t;
     t.bin = k + r.offset;
-    t.rangeM = (t.bin * m_binM - m_rangeOffsetM) / m_rangeScale;
+    t.rangeM = m_calibration.apply(t.bin * m_binM);
     t.levelDb = s.db[k] + r.levelGainDb;
     if (m_config.mode == DetectorMode::Cfar) {
         const double noise = m_cfar.noiseAt(m_threshold, k);
@@ -121,8 +121,7 @@ Target Detector::refine(const Spectrum &s, int k) const
 
 void Detector::setRangeCalibration(const RangeCalibration *calibration)
 {
-    m_rangeScale = calibration ? calibration->scale : 1.0;
-    m_rangeOffsetM = calibration ? calibration->offsetM : 0.0;
+    m_calibration = calibration ? *calibration : RangeCalibration{};
 }
 
 const std::vector<Target> &Detector::detect(const Spectrum &s)

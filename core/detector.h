@@ -35,7 +35,7 @@ private:
     SubBinRefiner m_refiner;
     Cfar m_cfar;
     double m_binM = 0;
-    double m_rangeScale = 1, m_rangeOffsetM = 0; // the calibration's: rangeM = (bin * binM - offset) / scale
+    RangeCalibration m_calibration; // the default (scale 1, offset 0) is the radar's own ranges
     int m_combBins = 1; // whole capture of several ramps: spacing of its comb lines
     std::vector<int> m_peaks;
     std::vector<float> m_threshold;

@@ -160,7 +160,10 @@ bool SpectrumPipeline::toSpectrumFrame(const Frame &frame, std::string_view conf
     if (!has(frame.configId) && !addConfigJson(frame.configId, configJson, error))
         return false;
     Result r;
-    process(frame, r);
+    if (!process(frame, r)) {
+        error = "config_id " + std::to_string(frame.configId) + " has no usable configuration";
+        return false;
+    }
     out.seq = frame.seq;
     out.tNs = frame.tNs;
     out.configId = frame.configId;
