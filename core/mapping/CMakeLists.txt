@@ -22,6 +22,7 @@ add_library(radar_mapping STATIC
   profileinterpreter.cpp
   radarmapper.cpp
   tilelog.cpp
+  wallbridge.cpp
 )
 add_library(radar::mapping ALIAS radar_mapping)
 target_include_directories(radar_mapping PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

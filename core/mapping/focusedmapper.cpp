@@ -1,5 +1,7 @@
 #include "focusedmapper.h"
 
+#include "wallbridge.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -143,6 +145,7 @@ void FocusedMapper::buildFreeTable(const ProfileInterpreter &, double rEnd)
     const int count = static_cast<int>(std::ceil(rEnd / m_freeStep)) + 2;
     m_freeW.assign(static_cast<std::size_t>(count), 0.0f);
     m_freeFloor.assign(static_cast<std::size_t>(count), 0.0f);
+    m_freeFloorWall.assign(static_cast<std::size_t>(count), 0.0f);
     const double pass = std::pow(10.0, P.focusPassDb / 10.0), margin = P.focusFreeMarginM;
     const int N = static_cast<int>(m_zones.size());
     // The two powers depend only on how many echoes were passed: computed once per count
@@ -173,7 +176,48 @@ void FocusedMapper::buildFreeTable(const ProfileInterpreter &, double rEnd)
         const double weight = m_passW[passed] * (beyond ? P.focusFreeBeyondScale : 1.0);
         m_freeW[e] = static_cast<float>(P.focusFreeLogOdds * std::min(1.0, weight));
         m_freeFloor[e] = static_cast<float>(m_lMin * f);
+        // Behind a wall the map already holds, the bound is that behind one echo even where
+        // this profile missed the wall (a dashed wall's gap, a wall near the band edge).
+        m_freeFloorWall[e] = passed > 0 ? m_freeFloor[e] : static_cast<float>(m_lMin * pass);
     }
+}
+
+void FocusedMapper::mapWalls(const BeamShape &b)
+{
+    // The distance of the first confident cell (p > focusShadowP) along rays across the carve
+    // sector, one per focusFreeRayDeg, walked a cell at a time; each ray takes the nearest of
+    // itself and its neighbours, so that a cell between two rays sees a wall either one met.
+    m_wallD.clear();
+    if (!m_params.focusFreeMapWalls || m_params.focusShadowP >= 1.0)
+        return;
+    const double tanH = std::tan(b.halfWidthRad), res = m_grid.resolution();
+    const int rays = std::max(2, static_cast<int>(std::ceil(2 * b.halfWidthRad / (m_params.focusFreeRayDeg * std::numbers::pi / 180.0))) + 1);
+    const float lim = logit(m_params.focusShadowP);
+    const float *L = m_grid.occupancy().data();
+    m_rayD.assign(static_cast<std::size_t>(rays), 1e30f);
+    // Behind the profile's first echo the bound is that behind an echo anyway: no need to look
+    // further for a wall.
+    double end = b.rEnd;
+    if (!m_zones.empty())
+        end = std::min(end, m_zones.front().first * m_measurement->binM + m_params.focusFreeMarginM);
+    for (int k = 0; k < rays; ++k) {
+        const double t = -tanH + 2 * tanH * k / (rays - 1);
+        const double a = b.headingRad + std::atan(t), ux = std::cos(a), uy = std::sin(a);
+        for (double d = m_params.rangeMinM; d <= end; d += res) {
+            const int cx = static_cast<int>(std::floor((b.sx + d * ux) / res));
+            const int cy = static_cast<int>(std::floor((b.sy + d * uy) / res));
+            if (!m_grid.contains(cx, cy))
+                continue;
+            if (L[m_grid.index(cx, cy)] > lim) {
+                // Along the ray; the carve compares the cell's true distance.
+                m_rayD[static_cast<std::size_t>(k)] = static_cast<float>(d);
+                break;
+            }
+        }
+    }
+    m_wallD.resize(static_cast<std::size_t>(rays));
+    for (int k = 0; k < rays; ++k)
+        m_wallD[k] = std::min({m_rayD[k], m_rayD[std::max(0, k - 1)], m_rayD[std::min(rays - 1, k + 1)]});
 }
 
 void FocusedMapper::carveFree(const BeamShape &beam)
@@ -188,6 +232,11 @@ void FocusedMapper::carveFree(const BeamShape &beam)
     const float rEnd2 = static_cast<float>(b.rEnd * b.rEnd), invStep = static_cast<float>(1.0 / m_freeStep);
     const float nu = static_cast<float>(m_nu);
     const int entries = static_cast<int>(m_freeW.size());
+    mapWalls(b);
+    const int rays = static_cast<int>(m_wallD.size());
+    const float rayScale = rays > 1 ? static_cast<float>(rays - 1) / (2.0f * tanH) : 0.0f;
+    const float wallMargin = static_cast<float>(m_params.focusFreeMarginM);
+    const float nearestWall = rays > 0 ? *std::min_element(m_wallD.begin(), m_wallD.end()) - wallMargin : 1e30f;
     forEachBeamRow(m_grid, b, [&](std::size_t first, int count, float dx0, float dy) {
         for (int k = 0; k < count; ++k) {
             const float dx = dx0 + static_cast<float>(k) * res;
@@ -203,9 +252,18 @@ void FocusedMapper::carveFree(const BeamShape &beam)
                 continue;
             // A cell already at its floor stays there: skip the normal's weight (most cells of
             // a well-seen room are).
-            const float floor = m_freeFloor[e];
+            // Which ray the cell lies on only matters beyond the nearest wall and in front of
+            // the profile's first echo (behind it the bound is the same).
+            float floor = m_freeFloor[e];
+            if (d > nearestWall && m_freeFloorWall[e] != floor) {
+                const int ray = std::clamp(static_cast<int>((cross / along + tanH) * rayScale + 0.5f), 0, rays - 1);
+                if (d > m_wallD[static_cast<std::size_t>(ray)] - wallMargin)
+                    floor = m_freeFloorWall[e];
+            }
             if (!(L[c] > floor))
                 continue;
+            // Only the bound: the misses still clear a false echo placed there at full weight
+            // (weighing them down too cost the corridor 0.025 of precision).
             float w = m_freeW[e] * nu;
             const float n2 = nx[c] * nx[c] + ny[c] * ny[c];
             if (n2 > 0.0f) {
@@ -304,6 +362,20 @@ bool FocusedMapper::shadowed(const BeamShape &beam, double rangeM, std::initiali
     return true;
 }
 
+void FocusedMapper::bridgeAt(const BeamShape &beam, double rangeM, double bearingRad)
+{
+    if (m_params.focusBridgeM <= 0)
+        return;
+    BridgeOptions o;
+    o.confidentLogOdds = logit(m_params.focusShadowP < 1.0 ? m_params.focusShadowP : 0.65);
+    o.freeLogOdds = logit(m_params.focusBridgeFreeP);
+    o.maxGapM = m_params.focusBridgeM;
+    o.normalTolDeg = m_params.focusBridgeDeg;
+    const double a = beam.headingRad + bearingRad, res = m_grid.resolution();
+    bridgeWall(m_grid, static_cast<int>(std::floor((beam.sx + rangeM * std::cos(a)) / res)),
+               static_cast<int>(std::floor((beam.sy + rangeM * std::sin(a)) / res)), o);
+}
+
 void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &beam)
 {
     const Measurement &m = *m_measurement;
@@ -333,7 +405,12 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
             // degree apart read the pattern's top only, where any bearing fits about as well.
             const bool agreed = !(fit.atEdge || fit.views < P.focusMinViews || fit.spreadRad < m_bearing.halfWidthRad
                                   || -fit.agreement >= P.focusResidualDb * P.focusResidualDb);
-            const double level = std::clamp((t->levelDb - m_refDb) / P.focusLevelSpanDb, 0.1, 1.0);
+            // The echo's level above the empty bins, and its range: a bearing known to a
+            // degree is 0.17 m wide at 10 m and 0.44 m at 25 m, so beyond focusRangeRefM an
+            // echo's evidence falls as 1 / r (the thesis' eq. 5.5 also weighs far echoes less).
+            double level = std::clamp((t->levelDb - m_refDb) / P.focusLevelSpanDb, 0.1, 1.0);
+            if (P.focusRangeRefM > 0 && t->rangeM > P.focusRangeRefM)
+                level *= P.focusRangeRefM / t->rangeM;
             // An extended surface answers where the boresight meets it, by its specular lobe at
             // that incidence (thesis 6.2.2), and its level peaks where the boresight is normal
             // to it, which is where the fit puts a point: so an echo whose level peaks near the
@@ -343,6 +420,7 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
                 BearingFit b = fit;
                 b.bearingRad = b.lowRad = b.highRad = 0;
                 place(beam, *t, b, m_nu * level * P.focusBoresightShare);
+                bridgeAt(beam, t->rangeM, 0.0);
             }
             if (!agreed || shadowed(beam, t->rangeM, {fit.lowRad, fit.bearingRad, fit.highRad}))
                 continue;
@@ -352,6 +430,7 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
             const double width = fit.highRad - fit.lowRad + 2 * sa;
             const double w = m_nu * level * std::min(1.0, P.focusSharpDeg * std::numbers::pi / 180.0 / width);
             place(beam, *t, fit, w);
+            bridgeAt(beam, t->rangeM, fit.bearingRad);
             m_placed.push_back({t->rangeM, fit.bearingRad, fit.lowRad, fit.highRad, w, level, fit.agreement, fit.views});
         }
     }

@@ -42,7 +42,9 @@ private:
     void findTargets(const ProfileInterpreter &profile);
     void buildFreeTable(const ProfileInterpreter &profile, double rEnd);
     void carveFree(const BeamShape &beam);
+    void mapWalls(const BeamShape &beam);
     void place(const BeamShape &beam, const Target &t, const BearingFit &fit, double weight);
+    void bridgeAt(const BeamShape &beam, double rangeM, double bearingRad);
     double novelty(const SensorPose &pose);
     double carveEnd(const BeamShape &beam) const;
     bool shadowed(const BeamShape &beam, double rangeM, std::initializer_list<double> bearings) const;
@@ -59,6 +61,8 @@ private:
     std::vector<const Target *> m_order;      // scratch of update
     std::vector<double> m_passF, m_passW;     // buildFreeTable's powers per echoes passed
     std::vector<float> m_freeW, m_freeFloor, m_dirWeight; // per range step; per |cos phi| step
+    std::vector<float> m_freeFloorWall;                   // ... behind a wall the map holds
+    std::vector<float> m_rayD, m_wallD;                   // first confident cell per ray of the carve
     double m_freeStep = 0;
     double m_nu = 1;
     bool m_haveLast = false;

@@ -1,6 +1,7 @@
 // The focused algorithm, part by part against hand-computed cases: the bearing of a point
 // target from a simulated sweep, free space behind a wall, the rate limit of a turn in place,
-// level weighting, and misses at grazing angles.
+// level weighting, range weighting, misses at grazing angles and behind walls the map holds,
+// and the wall bridge.
 
 #include "derivedparams.h"
 #include "echobearing.h"
@@ -11,6 +12,7 @@
 #include "scene.h"
 #include "simulator.h"
 #include "synthetic.h"
+#include "wallbridge.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -275,6 +277,12 @@ TEST(FocusedMapper, NamedAndParsedLikeTheOthers)
     EXPECT_NE(error.find("focusResidualDb"), std::string::npos) << error;
     EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusHistory", 16}}, p, error)) << error;
     EXPECT_EQ(p.focusHistory, 16);
+    for (const char *key : {"focusBridgeM", "focusBridgeDeg", "focusBridgeFreeP", "focusRangeRefM", "focusFreeRayDeg"}) {
+        EXPECT_FALSE(paramsFromJson(nlohmann::json{{key, -1.0}}, p, error)) << key;
+        EXPECT_NE(error.find(key), std::string::npos) << error;
+    }
+    EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusFreeMapWalls", false}, {"focusBridgeM", 0.0}}, p, error)) << error;
+    EXPECT_FALSE(p.focusFreeMapWalls);
 }
 
 namespace {
@@ -360,4 +368,159 @@ TEST(FocusedMapper, MissesBehindTheLastEchoClearAFalseEchoButFreeNothing)
     }
     EXPECT_LT(ghost[0], 0.65);
     EXPECT_GT(ghost[1], 0.65);
+}
+
+TEST(FocusedMapper, FarEchoesWeighLessByOneOverRange)
+{
+    // The same wall at 4 m with focusRangeRefM = 2 m: every placed echo's weight factor is
+    // 2 / r (r = 4 m: 0.5) of what it is with the range weight off (same profiles, same fits).
+    const std::vector<SensorPose> drive = straightDrive(0, -0.5, 0, 0.5, 0.0, 30);
+    const GroundTruth truth = {wall(4.0, -4.0, 4.0, 4.0)};
+    std::vector<double> level[2], range;
+    for (int k = 0; k < 2; ++k) {
+        IdealProfiler prof(truth, {});
+        MappingParams params;
+        params.focusRangeRefM = k == 0 ? 0.0 : 2.0;
+        FocusedMapper mapper(params);
+        std::string error;
+        for (const SensorPose &p : drive) {
+            ASSERT_TRUE(mapper.integrate(prof.measure(p), error));
+            for (const FocusedMapper::Placed &placed : mapper.lastPlaced()) {
+                level[k].push_back(placed.level);
+                if (k == 0)
+                    range.push_back(placed.rangeM);
+            }
+        }
+    }
+    ASSERT_FALSE(level[0].empty());
+    ASSERT_EQ(level[0].size(), level[1].size());
+    for (std::size_t i = 0; i < level[0].size(); ++i) {
+        EXPECT_NEAR(range[i], 4.0, 0.2) << i;
+        EXPECT_NEAR(level[1][i], level[0][i] * 2.0 / range[i], 1e-9) << i;
+    }
+}
+
+TEST(FocusedMapper, BehindAWallTheMapHoldsNothingBecomesFreeWhenAProfileMissesIt)
+{
+    // A wall at 3 m, mapped in a first pass; then every other profile misses its echo (a dashed
+    // wall's gap, the band edge):
+    // those profiles see only a far wall at 10 m and carve free space through 3 m. Behind the
+    // wall the map holds (p > 0.65 on the ray), the bound is that behind one echo,
+    // 1 / (1 + exp(-0.16 logit 0.12)) = 0.42, so the space behind stays unknown; with the rule
+    // off it becomes free (p < 0.196).
+    const GroundTruth near = {wall(3.0, -4.0, 3.0, 4.0), wall(10.0, -6.0, 10.0, 6.0, -40.0)};
+    const GroundTruth far = {wall(10.0, -6.0, 10.0, 6.0, -40.0)};
+    const std::vector<SensorPose> drive = straightDrive(0, -0.5, 0, 0.5, 0.0, 300);
+    float behind[2] = {0, 0}, front[2] = {0, 0}, atWall[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+        IdealProfiler withWall(near, {}), without(far, {});
+        MappingParams params;
+        params.focusFreeMapWalls = k == 0;
+        auto mapper = makeMapper(Algorithm::Focused, params);
+        std::string error;
+        for (const SensorPose &p : straightDrive(0, -0.6, 0, 0.6, 0.0, 60)) // the wall mapped first
+            ASSERT_TRUE(mapper->integrate(withWall.measure(p), error));
+        for (std::size_t i = 0; i < drive.size(); ++i)
+            ASSERT_TRUE(mapper->integrate(i % 2 == 0 ? withWall.measure(drive[i]) : without.measure(drive[i]), error));
+        const MapSnapshot s = mapper->snapshot();
+        front[k] = occupancyAt(s, 1.5, 0.0);
+        atWall[k] = occupancyAt(s, 3.0, 0.0);
+        behind[k] = occupancyAt(s, 5.0, 0.0);
+    }
+    const double bound = 1.0 / (1.0 + std::exp(-std::log(0.12 / 0.88) * std::pow(10.0, -0.8)));
+    EXPECT_LT(front[0], 0.196);
+    EXPECT_GT(atWall[0], 0.65);
+    EXPECT_NEAR(behind[0], bound, 0.01);
+    EXPECT_LT(behind[1], 0.196); // the rule, not something else, keeps it unknown
+}
+
+namespace {
+
+// A log-odds grid with the Occupancy, Normals and Scanned layers, every cell seen at L = 0.
+MapGrid bridgeGrid()
+{
+    MapGrid g(0.05, 64, MapGrid::Occupancy | MapGrid::Normals | MapGrid::Scanned, 0.0f);
+    g.ensure({0, 0, 127, 63});
+    std::fill(g.scanned().begin(), g.scanned().end(), std::uint16_t(1));
+    return g;
+}
+
+// Cells [x0, x1] of row y set confident (L = level) with normal (nx, ny).
+void dash(MapGrid &g, int x0, int x1, int y, float level, double nx = 0, double ny = -1)
+{
+    for (int x = x0; x <= x1; ++x) {
+        const std::size_t c = g.index(x, y);
+        g.occupancy()[c] = level;
+        g.normalX()[c] = static_cast<float>(nx);
+        g.normalY()[c] = static_cast<float>(ny);
+    }
+}
+
+} // namespace
+
+TEST(WallBridge, FillsTheGapBetweenTwoDashesOfOneWall)
+{
+    // Dashes x 10..19 and 30..39 of row 20 (normals south), gap 20..29 = 0.5 m: from a cell
+    // in the first dash the bridge crosses the dash to x 19 and fills x 20..29 with the weaker
+    // end's log-odds (2.0) and the wall's normal; nothing else changes.
+    MapGrid g = bridgeGrid();
+    dash(g, 10, 19, 20, 3.0f);
+    dash(g, 30, 39, 20, 2.0f);
+    const std::vector<float> before = g.occupancy();
+    EXPECT_EQ(bridgeWall(g, 12, 20, BridgeOptions{}), 10);
+    for (int x = 20; x <= 29; ++x) {
+        EXPECT_FLOAT_EQ(g.occupancy()[g.index(x, 20)], 2.0f) << x;
+        EXPECT_FLOAT_EQ(g.normalY()[g.index(x, 20)], -1.0f) << x;
+    }
+    int changed = 0;
+    for (std::size_t i = 0; i < before.size(); ++i)
+        changed += before[i] != g.occupancy()[i];
+    EXPECT_EQ(changed, 10);
+    EXPECT_EQ(bridgeWall(g, 12, 20, BridgeOptions{}), 0); // bridged: nothing left to fill
+}
+
+TEST(WallBridge, LeavesDoorwaysCornersFreeGapsAndUnseenGapsOpen)
+{
+    BridgeOptions o; // 0.8 m, 20 deg
+    {
+        MapGrid g = bridgeGrid(); // a gap of 18 cells = 0.9 m > 0.8 m: a doorway
+        dash(g, 10, 19, 20, 3.0f);
+        dash(g, 38, 45, 20, 3.0f);
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 0);
+    }
+    {
+        MapGrid g = bridgeGrid(); // the far dash's normal 30 deg off: another surface
+        dash(g, 10, 19, 20, 3.0f);
+        dash(g, 30, 39, 20, 3.0f, std::sin(30 * kDeg), -std::cos(30 * kDeg));
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 0);
+        o.normalTolDeg = 35;
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 10);
+        o.normalTolDeg = 20;
+    }
+    {
+        MapGrid g = bridgeGrid(); // a gap cell seen free (p 0.2 < 0.27)
+        dash(g, 10, 19, 20, 3.0f);
+        dash(g, 30, 39, 20, 3.0f);
+        g.occupancy()[g.index(25, 20)] = std::log(0.2f / 0.8f);
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 0);
+    }
+    {
+        MapGrid g = bridgeGrid(); // a gap cell no beam covered
+        dash(g, 10, 19, 20, 3.0f);
+        dash(g, 30, 39, 20, 3.0f);
+        g.scanned()[g.index(25, 20)] = 0;
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 0);
+    }
+    {
+        MapGrid g = bridgeGrid(); // the second dash 6 cells off the wall's line: its first cell in
+        dash(g, 10, 19, 20, 3.0f); // the 20 deg cone, 16 cells on and 6 off, is 20.6 deg off
+        dash(g, 30, 39, 26, 3.0f);
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 0);
+    }
+    {
+        MapGrid g = bridgeGrid(); // not a confident cell: nothing to bridge from
+        dash(g, 10, 19, 20, 0.5f);
+        dash(g, 30, 39, 20, 3.0f);
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 0);
+    }
 }
