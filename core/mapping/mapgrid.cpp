@@ -35,16 +35,18 @@ int MapGrid::worldCell(double coordinate) const
 }
 
 template <typename T>
-void MapGrid::regrow(std::vector<T> &layer, T fill, int ox, int oy, int w, int h) const
+std::vector<T> MapGrid::grownLayer(const std::vector<T> &layer, T fill, const CellBox &g) const
 {
-    // One layer at a time, so the peak memory is the map plus one new layer.
+    const int w = g.x1 - g.x0 + 1, h = g.y1 - g.y0 + 1;
     std::vector<T> grown(static_cast<std::size_t>(w) * h, fill);
+    if (layer.empty())
+        return grown;
     for (int row = 0; row < m_h; ++row) {
         const auto src = layer.begin() + static_cast<std::ptrdiff_t>(row) * m_w;
-        const std::size_t dst = static_cast<std::size_t>(row + m_oy - oy) * w + (m_ox - ox);
+        const std::size_t dst = static_cast<std::size_t>(row + m_oy - g.y0) * w + (m_ox - g.x0);
         std::copy(src, src + m_w, grown.begin() + static_cast<std::ptrdiff_t>(dst));
     }
-    layer.swap(grown);
+    return grown;
 }
 
 CellBox MapGrid::grownBounds(const CellBox &box) const
@@ -62,7 +64,7 @@ CellBox MapGrid::grownBounds(const CellBox &box) const
 
 std::size_t MapGrid::cellsAfterGrowth(const CellBox &box) const
 {
-    if (box.empty() || (m_w > 0 && contains(box.x0, box.y0) && contains(box.x1, box.y1)))
+    if (covers(box))
         return cellCount();
     const CellBox g = grownBounds(box);
     return static_cast<std::size_t>(g.x1 - g.x0 + 1) * static_cast<std::size_t>(g.y1 - g.y0 + 1);
@@ -70,26 +72,39 @@ std::size_t MapGrid::cellsAfterGrowth(const CellBox &box) const
 
 bool MapGrid::ensure(const CellBox &box)
 {
-    if (box.empty() || (m_w > 0 && contains(box.x0, box.y0) && contains(box.x1, box.y1)))
+    if (covers(box))
         return false;
-    const CellBox g = grownBounds(box);
-    const int w = g.x1 - g.x0 + 1, h = g.y1 - g.y0 + 1;
-    regrow(m_p, m_initial, g.x0, g.y0, w, h);
+    growInto(*this, grownBounds(box));
+    return true;
+}
+
+MapGrid MapGrid::grownTo(const CellBox &box) const
+{
+    if (covers(box))
+        return *this;
+    MapGrid out(m_res, m_tile, m_layers, m_initial);
+    growInto(out, grownBounds(box));
+    return out;
+}
+
+void MapGrid::growInto(MapGrid &to, const CellBox &g) const
+{
+    to.m_p = grownLayer(m_p, m_initial, g);
     if (m_layers & Normals) {
-        regrow(m_nx, 0.0f, g.x0, g.y0, w, h);
-        regrow(m_ny, 0.0f, g.x0, g.y0, w, h);
+        to.m_nx = grownLayer(m_nx, 0.0f, g);
+        to.m_ny = grownLayer(m_ny, 0.0f, g);
     }
     if (m_layers & AMax)
-        regrow(m_amax, kNoReturn, g.x0, g.y0, w, h);
+        to.m_amax = grownLayer(m_amax, kNoReturn, g);
     if (m_layers & Scanned)
-        regrow(m_bits, std::uint16_t{0}, g.x0, g.y0, w, h);
+        to.m_bits = grownLayer(m_bits, std::uint16_t{0}, g);
     if (m_layers & PMin)
-        regrow(m_pmin, 0.0f, g.x0, g.y0, w, h);
-    m_ox = g.x0;
-    m_oy = g.y0;
-    m_w = w;
-    m_h = h;
-    return true;
+        to.m_pmin = grownLayer(m_pmin, 0.0f, g);
+    // The bounds last: grownLayer reads this grid's old ones (and `to` may be this grid).
+    to.m_ox = g.x0;
+    to.m_oy = g.y0;
+    to.m_w = g.x1 - g.x0 + 1;
+    to.m_h = g.y1 - g.y0 + 1;
 }
 
 } // namespace radar::mapping

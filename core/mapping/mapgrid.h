@@ -48,8 +48,16 @@ public:
         return static_cast<std::size_t>(cy - m_oy) * m_w + static_cast<std::size_t>(cx - m_ox);
     }
 
+    bool covers(const CellBox &box) const
+    {
+        return box.empty() || (m_w > 0 && contains(box.x0, box.y0) && contains(box.x1, box.y1));
+    }
     // Grows (never shrinks) to whole tiles covering `box`. Returns true if the arrays changed.
+    // One layer at a time, so the peak memory is the map plus one new layer.
     bool ensure(const CellBox &box);
+    // The grid ensure(box) would make, as a new grid; this one is only read (so another
+    // thread may read it meanwhile). The peak memory is both grids.
+    MapGrid grownTo(const CellBox &box) const;
     // The cell count ensure(box) would lead to (for refusing a growth beyond a memory limit).
     std::size_t cellsAfterGrowth(const CellBox &box) const;
 
@@ -72,7 +80,10 @@ public:
 private:
     CellBox grownBounds(const CellBox &box) const; // tile-aligned, inclusive
     template <typename T>
-    void regrow(std::vector<T> &layer, T fill, int ox, int oy, int w, int h) const;
+    std::vector<T> grownLayer(const std::vector<T> &layer, T fill, const CellBox &g) const;
+    // Fills `to`'s layers and bounds with this grid grown to `g`, layer by layer (`to` may be
+    // this grid: each layer is replaced before the next is made).
+    void growInto(MapGrid &to, const CellBox &g) const;
 
     double m_res;
     int m_tile;

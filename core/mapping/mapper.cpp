@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <numbers>
 #include <stdexcept>
+#include <thread>
 
 namespace radar::mapping {
 
@@ -42,7 +43,7 @@ Mapper::Mapper(const MappingParams &params, unsigned gridLayers, float initialOc
 
 std::size_t Mapper::cellCount() const
 {
-    std::lock_guard lock(m_mutex);
+    const ReadLock lock(*this);
     return m_grid.cellCount();
 }
 
@@ -63,7 +64,8 @@ bool Mapper::integrate(const Measurement &m, std::string &error)
             error = "measurement value at bin " + std::to_string(i) + " is not a finite dB value";
             return false;
         }
-    std::lock_guard lock(m_mutex);
+    // Up to the cell updates only this thread (the one writer) touches what is read here, so
+    // it runs without the lock: readers wait only for the updates themselves.
     m_interpreter.interpret(m.db, m.binM);
     BeamShape beam;
     beam.sx = p.x;
@@ -82,7 +84,16 @@ bool Mapper::integrate(const Measurement &m, std::string &error)
                            p.x, p.y, mb, m_params.maxMapMB);
         return false;
     }
-    m_grid.ensure(box);
+    // Growing copies the whole map (tens of milliseconds for a hall): the copy is made here,
+    // while readers go on reading the old arrays, and only swapped in under the lock. The old
+    // arrays are freed after the lock is released (grown is destroyed after lock).
+    std::optional<MapGrid> grown;
+    if (!m_grid.covers(box))
+        grown = m_grid.grownTo(box);
+    letWaitingReadersFirst();
+    std::lock_guard lock(m_mutex);
+    if (grown)
+        std::swap(m_grid, *grown);
     m_tiles.follow(m_grid);
     if (m_interpreter.entries() > 0) {
         prepare(m);
@@ -95,15 +106,40 @@ bool Mapper::integrate(const Measurement &m, std::string &error)
     return true;
 }
 
+// A writer integrating back to back would take the free mutex again before a woken reader
+// runs (std::mutex is not fair), and a live view could wait for seconds. So the readers waiting
+// now go first - only those: readers arriving meanwhile do not hold the writer up for ever.
+void Mapper::letWaitingReadersFirst() const
+{
+    const int waiting = m_readersWaiting.load(std::memory_order_acquire);
+    if (waiting == 0)
+        return;
+    const std::uint64_t served = m_readsServed.load(std::memory_order_acquire);
+    while (m_readsServed.load(std::memory_order_acquire) - served < std::uint64_t(waiting)
+           && m_readersWaiting.load(std::memory_order_acquire) > 0)
+        std::this_thread::yield();
+}
+
+Mapper::ReadLock::ReadLock(const Mapper &m)
+    : m_mapper(m)
+{
+    m.m_readersWaiting.fetch_add(1, std::memory_order_acq_rel);
+    m.m_mutex.lock();
+    m.m_readersWaiting.fetch_sub(1, std::memory_order_acq_rel);
+    m.m_readsServed.fetch_add(1, std::memory_order_acq_rel);
+}
+
+Mapper::ReadLock::~ReadLock() { m_mapper.m_mutex.unlock(); }
+
 MapChanges Mapper::changesSince(std::uint64_t version) const
 {
-    std::lock_guard lock(m_mutex);
+    const ReadLock lock(*this);
     return m_tiles.since(version, m_version.load());
 }
 
 std::vector<SensorPose> Mapper::trajectory(std::size_t first) const
 {
-    std::lock_guard lock(m_mutex);
+    const ReadLock lock(*this);
     if (first >= m_trajectory.size())
         return {};
     return {m_trajectory.begin() + static_cast<std::ptrdiff_t>(first), m_trajectory.end()};
@@ -111,7 +147,7 @@ std::vector<SensorPose> Mapper::trajectory(std::size_t first) const
 
 MapSnapshot Mapper::snapshot(unsigned layers) const
 {
-    std::lock_guard lock(m_mutex);
+    const ReadLock lock(*this);
     const CellBox all{m_grid.originX(), m_grid.originY(), m_grid.originX() + m_grid.width() - 1,
                       m_grid.originY() + m_grid.height() - 1};
     return snapshotLocked(layers, all);
@@ -119,8 +155,18 @@ MapSnapshot Mapper::snapshot(unsigned layers) const
 
 MapSnapshot Mapper::snapshot(unsigned layers, const CellBox &region) const
 {
-    std::lock_guard lock(m_mutex);
+    const ReadLock lock(*this);
     return snapshotLocked(layers, region);
+}
+
+std::vector<MapSnapshot> Mapper::snapshots(unsigned layers, const std::vector<CellBox> &regions) const
+{
+    const ReadLock lock(*this);
+    std::vector<MapSnapshot> out;
+    out.reserve(regions.size());
+    for (const CellBox &r : regions)
+        out.push_back(snapshotLocked(layers, r));
+    return out;
 }
 
 MapSnapshot Mapper::snapshotLocked(unsigned layers, const CellBox &region) const

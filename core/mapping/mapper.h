@@ -2,7 +2,8 @@
 // The mapping engine's one interface: the thesis' algorithm (RadarMapper) and the plain
 // log-odds Bayes filter baseline (LogOddsMapper) behind it. Thread-safe for one writer and any
 // number of readers: integrate() and snapshot() serialise on one mutex, so a reader always
-// gets a map after a whole number of measurements.
+// gets a map after a whole number of measurements. Readers waiting for the lock go before the
+// writer's next measurement.
 
 #include "beamiterator.h"
 #include "mapgrid.h"
@@ -40,6 +41,8 @@ public:
     // Only the world cells of `region` (clipped to the map; empty when they do not overlap):
     // what a live view of a large map copies per repaint.
     MapSnapshot snapshot(unsigned layers, const CellBox &region) const;
+    // Several regions from one and the same map (one lock for all: a live view's changed tiles).
+    std::vector<MapSnapshot> snapshots(unsigned layers, const std::vector<CellBox> &regions) const;
     std::uint64_t measurementCount() const { return m_count.load(); }
     std::uint64_t version() const { return m_version.load(); } // cheap change check for a live view
     // The tiles changed after a reader's `version` (0: everything mapped so far), so a live view
@@ -79,7 +82,23 @@ protected:
 private:
     MapSnapshot snapshotLocked(unsigned layers, const CellBox &region) const;
 
+    // A reader's hold on m_mutex, announced in m_readersWaiting while it waits.
+    class ReadLock {
+    public:
+        explicit ReadLock(const Mapper &m);
+        ~ReadLock();
+        ReadLock(const ReadLock &) = delete;
+        ReadLock &operator=(const ReadLock &) = delete;
+
+    private:
+        const Mapper &m_mapper;
+    };
+
+    void letWaitingReadersFirst() const;
+
     mutable std::mutex m_mutex;
+    mutable std::atomic<int> m_readersWaiting{0};
+    mutable std::atomic<std::uint64_t> m_readsServed{0};
     ProfileInterpreter m_interpreter;
     std::vector<SensorPose> m_trajectory;
     TileLog m_tiles;
