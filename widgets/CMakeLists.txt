@@ -23,6 +23,7 @@ add_library(radar_widgets STATIC
   mapviewmodel.cpp
   mapviewport.cpp
   snapshotsource.cpp
+  steadylabel.cpp
   parametermodel.cpp
   parameterpanel.cpp
   presetstore.cpp

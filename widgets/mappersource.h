@@ -18,6 +18,10 @@ public:
     {
         return m_mapper->snapshot(layers, region);
     }
+    std::vector<mapping::MapSnapshot> snapshots(unsigned layers, const std::vector<mapping::CellBox> &regions) const override
+    {
+        return m_mapper->snapshots(layers, regions);
+    }
     mapping::MapSnapshot whole() const override { return m_mapper->snapshot(); }
     std::vector<mapping::SensorPose> trajectory(std::size_t first) const override { return m_mapper->trajectory(first); }
 

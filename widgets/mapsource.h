@@ -19,6 +19,15 @@ public:
     virtual mapping::MapChanges changesSince(std::uint64_t version) const = 0;
     // The cells of `region`, clipped to the map (Mapper::SnapshotLayers in `layers`).
     virtual mapping::MapSnapshot snapshot(unsigned layers, const mapping::CellBox &region) const = 0;
+    // Several regions of one map; a live source answers them from one consistent state.
+    virtual std::vector<mapping::MapSnapshot> snapshots(unsigned layers, const std::vector<mapping::CellBox> &regions) const
+    {
+        std::vector<mapping::MapSnapshot> out;
+        out.reserve(regions.size());
+        for (const mapping::CellBox &r : regions)
+            out.push_back(snapshot(layers, r));
+        return out;
+    }
     // The whole map with every layer (for export).
     virtual mapping::MapSnapshot whole() const = 0;
     // Poses from index `first` on.

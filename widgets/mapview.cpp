@@ -20,6 +20,9 @@ namespace radar::widgets {
 namespace {
 constexpr int kRefreshMs = 16;           // ~60 Hz, the display rate whatever the frame rate
 constexpr double kWheelStep = 1.0015;    // per wheel unit: 120 units (one notch) = x1.2
+// What one refresh may spend on redrawing changed tiles (a tile is ~0.1 ms): a fast drive
+// changes more tiles per refresh than that, and the rest follow in the next refreshes.
+constexpr PollBudget kRefreshBudget{64, 4.0};
 } // namespace
 
 MapView::MapView(QWidget *parent)
@@ -119,9 +122,11 @@ void MapView::setAutoRefresh(bool on)
         m_timer.stop();
 }
 
-void MapView::refresh()
+void MapView::refresh() { refreshWithin(kRefreshBudget); }
+
+void MapView::refreshWithin(const PollBudget &budget)
 {
-    if (m_model->poll()) {
+    if (m_model->poll(budget)) {
         m_dirty = true;
         // Until the user zooms or pans, the growing map stays whole in view (a drive's first
         // frames would otherwise fix the zoom on a few metres).
@@ -184,7 +189,7 @@ void MapView::updateReadout()
 
 bool MapView::exportViewPng(const QString &path, QString *error)
 {
-    refresh();
+    refreshWithin({}); // every changed tile, not a refresh's share
     const QImage img = grab().toImage();
     if (img.save(path, "PNG"))
         return true;

@@ -38,6 +38,7 @@ namespace radar::widgets {
 
 class MapSource;
 class MapViewModel;
+struct PollBudget;
 class MapViewport;
 
 class MapView : public QWidget {
@@ -85,7 +86,7 @@ public:
     QSize sizeHint() const override { return {640, 480}; }
 
 public slots:
-    void refresh();   // pulls changed tiles; repaints only if something changed
+    void refresh();   // pulls changed tiles (a refresh's budget of them); repaints only if something changed
     void fitToMap();  // the whole map in view
     void resetView() { fitToMap(); }
 
@@ -106,6 +107,7 @@ protected:
     void leaveEvent(QEvent *event) override;
 
 private:
+    void refreshWithin(const PollBudget &budget);
     void updateReadout();
     void viewChanged();
 

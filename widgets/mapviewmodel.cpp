@@ -4,6 +4,7 @@
 #include "mapwriter.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -36,6 +37,8 @@ void MapViewModel::setSource(std::shared_ptr<MapSource> source)
     m_tiles.clear();
     m_version = 0;
     m_lastTiles = 0;
+    m_pending.clear();
+    m_pendingKeys.clear();
     m_trail.clear();
     m_posesSeen = 0;
     m_havePose = false;
@@ -43,25 +46,49 @@ void MapViewModel::setSource(std::shared_ptr<MapSource> source)
     m_arrows.clear();
 }
 
-bool MapViewModel::poll()
+bool MapViewModel::poll(const PollBudget &budget)
 {
     m_lastTiles = 0;
-    if (!m_source || m_source->version() == m_version)
+    if (!m_source)
         return false;
-    const MapChanges c = m_source->changesSince(m_version);
-    if (!c.bounds.empty()) {
-        // The resolution never changes within one map: ask for it (no cells) only once.
-        const double res = m_tiles.empty() ? m_source->snapshot(0, {}).resolution : m_tiles.resolution();
-        m_tiles.setBounds(c.bounds, res);
+    bool changed = false;
+    if (m_source->version() != m_version) {
+        const MapChanges c = m_source->changesSince(m_version);
+        if (!c.bounds.empty()) {
+            // The resolution never changes within one map: ask for it (no cells) only once.
+            const double res = m_tiles.empty() ? m_source->snapshot(0, {}).resolution : m_tiles.resolution();
+            m_tiles.setBounds(c.bounds, res);
+        }
+        for (const CellBox &tile : c.tiles)
+            if (m_pendingKeys.insert({tile.x0, tile.y0}).second)
+                m_pending.push_back(tile);
+        m_version = c.version;
+        pullTrajectory();
+        changed = true;
     }
-    for (const CellBox &tile : c.tiles) {
-        const MapSnapshot s = m_source->snapshot(L::Occupancy | L::Directions | L::Bounds, tile);
-        m_tiles.drawTile(s, tile);
-        ++m_lastTiles;
+    return drawPending(budget) || changed;
+}
+
+bool MapViewModel::drawPending(const PollBudget &budget)
+{
+    // Chunks of tiles, each chunk one call (one lock of a live engine), until the budget is
+    // spent; the oldest changes first, so no tile waits for more than a few refreshes.
+    constexpr std::size_t kChunk = 16;
+    const auto start = std::chrono::steady_clock::now();
+    while (!m_pending.empty() && m_lastTiles < budget.maxTiles) {
+        const std::size_t n = std::min({kChunk, m_pending.size(), budget.maxTiles - m_lastTiles});
+        const std::vector<CellBox> chunk(m_pending.begin(), m_pending.begin() + static_cast<std::ptrdiff_t>(n));
+        m_pending.erase(m_pending.begin(), m_pending.begin() + static_cast<std::ptrdiff_t>(n));
+        for (const CellBox &t : chunk)
+            m_pendingKeys.erase({t.x0, t.y0});
+        const std::vector<MapSnapshot> cells = m_source->snapshots(L::Occupancy | L::Directions | L::Bounds, chunk);
+        for (std::size_t i = 0; i < cells.size(); ++i)
+            m_tiles.drawTile(cells[i], chunk[i]);
+        m_lastTiles += cells.size();
+        if (std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() >= budget.maxMs)
+            break;
     }
-    m_version = c.version;
-    pullTrajectory();
-    return true;
+    return m_lastTiles > 0;
 }
 
 void MapViewModel::pullTrajectory()

@@ -1,8 +1,10 @@
 #pragma once
 // The map view's state and logic, apart from painting: the source, the tile images, the layer
 // switches, the robot, the trail and the targets, the cursor readout and the normals to draw.
-// poll() pulls only what changed since the last poll: the changed tiles (each one snapshot of
-// its cells) and the new poses.
+// poll() pulls only what changed since the last poll: the changed tiles (their cells copied in
+// one call per chunk) and the new poses. A budget bounds the tiles one poll redraws, so a
+// drive mapped faster than the display can follow costs each refresh a few milliseconds; the
+// tiles left over are redrawn, oldest first, by the next polls.
 
 #include "maplayer.h"
 #include "maplegend.h"
@@ -14,12 +16,20 @@
 #include <QRectF>
 
 #include <cstdint>
+#include <deque>
+#include <limits>
+#include <set>
 #include <memory>
 #include <vector>
 
 namespace radar::widgets {
 
 class MapSource;
+
+struct PollBudget {
+    std::size_t maxTiles = SIZE_MAX;
+    double maxMs = std::numeric_limits<double>::infinity(); // checked after each chunk of tiles
+};
 
 class MapViewModel {
 public:
@@ -29,8 +39,10 @@ public:
     void setSource(std::shared_ptr<MapSource> source); // starts afresh; nullptr: no map
     MapSource *source() const { return m_source.get(); }
 
-    // Pulls the changes since the last poll. True when anything that is drawn changed.
-    bool poll();
+    // Pulls the changes since the last poll and redraws changed tiles within `budget`. True
+    // when anything that is drawn changed.
+    bool poll(const PollBudget &budget = {});
+    std::size_t pendingTiles() const { return m_pending.size(); } // changed, not redrawn yet
     std::uint64_t shownVersion() const { return m_version; }
     std::size_t lastPollTiles() const { return m_lastTiles; } // tiles redrawn by the last poll
     const MapTileCache &tiles() const { return m_tiles; }
@@ -66,11 +78,14 @@ public:
 
 private:
     void pullTrajectory();
+    bool drawPending(const PollBudget &budget);
 
     std::shared_ptr<MapSource> m_source;
     MapTileCache m_tiles;
     std::uint64_t m_version = 0;
     std::size_t m_lastTiles = 0;
+    std::deque<mapping::CellBox> m_pending;        // changed tiles in the order they changed
+    std::set<std::pair<int, int>> m_pendingKeys;   // their first cells, so a tile waits once
     MapLayers m_layers;
     MapLegend::Mode m_legendMode = MapLegend::Mode::Auto;
     MapRobot m_robot;

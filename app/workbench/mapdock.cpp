@@ -7,6 +7,7 @@
 #include "compassheading.h"
 #include "livedata.h"
 #include "mapview.h"
+#include "steadylabel.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -86,10 +87,10 @@ void MapDock::buildControls()
     m_progress->setTextVisible(true);
     m_progress->setMaximumHeight(16);
     m_progress->hide();
-    m_health = new QLabel(this);
-    m_pose = new QLabel(this);
-    m_counts = new QLabel(this);
-    m_counts->setWordWrap(true);
+    m_health = new widgets::SteadyLabel(this);
+    m_pose = new widgets::SteadyLabel(this);
+    m_counts = new widgets::SteadyLabel(this);
+    m_counts->setObjectName(QStringLiteral("mapCounts"));
 
     // Three columns: the dock stays usable at a third of a 1280-pixel screen.
     grid->setContentsMargins(0, 0, 0, 0);
@@ -108,9 +109,6 @@ void MapDock::buildControls()
     grid->addWidget(m_counts, 5, 0, 1, 3);
     for (int c = 0; c < 3; ++c)
         grid->setColumnStretch(c, 1);
-    // Long texts wrap instead of widening the dock.
-    for (QLabel *l : {m_health, m_pose, m_counts})
-        l->setWordWrap(true);
     for (QWidget *w : std::initializer_list<QWidget *>{m_startDrive, m_stopDrive, m_reset, m_algorithm, m_params, m_remap})
         w->setMinimumWidth(0);
     m_algorithm->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
@@ -170,6 +168,8 @@ void MapDock::editParameters()
 void MapDock::mapperChanged()
 {
     m_view->setMapper(m_feeder->mapper());
+    m_counts->releaseHeight(); // a new map's counts start short again
+    m_textClock.invalidate();
     // The view follows in refresh(); the algorithm box shows what the engine runs.
     if (auto mapper = m_feeder->mapper()) {
         const int i = m_algorithm->findData(static_cast<int>(mapper->algorithm()));
@@ -205,8 +205,29 @@ QString MapDock::countsText() const
 
 void MapDock::refresh()
 {
+    const PoseHealth::State state = m_feeder->poseHealth().state(PoseHealth::nowMs());
+    // The view follows every tick; the texts a few times a second, which is as fast as they can
+    // be read, and each new text costs the dock (and the window around it) a layout pass.
+    if (!m_textClock.isValid() || m_textClock.elapsed() >= kTextIntervalMs || state != m_shownState) {
+        m_textClock.start();
+        m_shownState = state;
+        updateTexts(state);
+    }
+    updateRobot();
+    m_view->refresh();
+    const MapFeeder::Counters c = m_feeder->counters();
+    const bool remapping = c.remapTotal > 0 && c.remapDone < c.remapTotal;
+    m_progress->setVisible(remapping);
+    if (remapping) {
+        m_progress->setValue(static_cast<int>(1000.0 * c.remapDone / c.remapTotal));
+        m_progress->setFormat(tr("Re-mapping %1 of %2 frames").arg(c.remapDone).arg(c.remapTotal));
+    }
+    m_remap->setEnabled(!remapping);
+}
+
+void MapDock::updateTexts(PoseHealth::State state)
+{
     const PoseHealth &h = m_feeder->poseHealth();
-    const PoseHealth::State state = h.state(PoseHealth::nowMs());
     static const char *colours[] = {"#808080", "#1a7f1a", "#c07000"}; // unknown, fresh, stale
     m_health->setText(QStringLiteral("<span style=\"color:%1\">&#9679;</span> %2")
                           .arg(QLatin1String(colours[static_cast<int>(state)]), healthText().toHtmlEscaped()));
@@ -220,16 +241,6 @@ void MapDock::refresh()
         m_pose->setText(QString());
     }
     m_counts->setText(countsText());
-    updateRobot();
-    m_view->refresh();
-    const MapFeeder::Counters c = m_feeder->counters();
-    const bool remapping = c.remapTotal > 0 && c.remapDone < c.remapTotal;
-    m_progress->setVisible(remapping);
-    if (remapping) {
-        m_progress->setValue(static_cast<int>(1000.0 * c.remapDone / c.remapTotal));
-        m_progress->setFormat(tr("Re-mapping %1 of %2 frames").arg(c.remapDone).arg(c.remapTotal));
-    }
-    m_remap->setEnabled(!remapping);
 }
 
 void MapDock::resetView()

@@ -4,18 +4,21 @@
 // with a re-map of the frames so far and its progress, the pose health and the counts of
 // mapped frames and of frames without a usable pose.
 
+#include "posehealth.h"
+
+#include <QElapsedTimer>
 #include <QWidget>
 
 #include <functional>
 
 class QCheckBox;
 class QComboBox;
-class QLabel;
 class QProgressBar;
 class QPushButton;
 
 namespace radar::widgets {
 class MapView;
+class SteadyLabel;
 }
 
 namespace radar::workbench {
@@ -28,8 +31,10 @@ class MapDock : public QWidget {
 public:
     MapDock(Session *session, MapFeeder *feeder, QWidget *parent = nullptr);
 
-    // Called from the main window's display timer: counts, health, progress and the view.
+    // Called from the main window's display timer: the view and progress every call, the counts,
+    // health and pose texts every kTextIntervalMs (or at once when the pose health changes).
     void refresh();
+    static constexpr int kTextIntervalMs = 200;
     void resetView();
     widgets::MapView *view() const { return m_view; }
     QString healthText() const;
@@ -42,6 +47,7 @@ private:
     void editParameters();
     void mapperChanged();
     void updateRobot();
+    void updateTexts(PoseHealth::State state);
     void updateDriveButtons();
 
     Session *m_session;
@@ -55,9 +61,11 @@ private:
     QPushButton *m_params = nullptr;
     QPushButton *m_remap = nullptr;
     QProgressBar *m_progress = nullptr;
-    QLabel *m_health = nullptr;
-    QLabel *m_pose = nullptr;
-    QLabel *m_counts = nullptr;
+    widgets::SteadyLabel *m_health = nullptr;
+    widgets::SteadyLabel *m_pose = nullptr;
+    widgets::SteadyLabel *m_counts = nullptr;
+    QElapsedTimer m_textClock;
+    PoseHealth::State m_shownState = PoseHealth::State::Unknown;
 };
 
 } // namespace radar::workbench

@@ -5,6 +5,7 @@
 #include "mapdock.h"
 #include "mapfeeder.h"
 #include "mapview.h"
+#include "mapviewmodel.h"
 #include "options.h"
 #include "replaypanel.h"
 #include "session.h"
@@ -19,6 +20,8 @@
 
 #include <QApplication>
 #include <QDockWidget>
+#include <QElapsedTimer>
+#include <QLabel>
 #include <QGuiApplication>
 #include <QScreen>
 #include <QTemporaryDir>
@@ -210,4 +213,46 @@ TEST(MapWindow, TheDriveButtonsNeedAConnection)
     EXPECT_TRUE(w.mapDock()->driveButtonsEnabled());
     session.stop();
     ASSERT_TRUE(waitFor([&] { return !w.mapDock()->driveButtonsEnabled(); }, 5000)) << "disabled again once the link is gone";
+}
+
+// During a fast drive the counts change on every display tick; the view follows every tick,
+// the texts under it only a few times a second (each new text costs the dock and the window a
+// layout pass, and nobody reads 60 numbers a second).
+TEST(MapWindow, TheTextsUnderTheMapChangeAFewTimesASecondWhileTheViewFollowsEveryTick)
+{
+    Session session;
+    MapFeeder *feeder = session.enableMap();
+    Options o;
+    o.source = Options::Source::BuiltInSim;
+    o.scenePath = QStringLiteral(RADAR_SOURCE_DIR "/resources/scenes/entrance-hall.json");
+    o.fast = true;
+    o.drive = true;
+    o.map = true;
+    QString error;
+    ASSERT_TRUE(session.start(o, error)) << error.toStdString();
+    MainWindow w(&session);
+    w.showMap(feeder);
+    w.show();
+    ASSERT_TRUE(waitFor([&] { return feeder->counters().mapped >= 200; }, 30000));
+    const QLabel *counts = w.mapDock()->findChild<QLabel *>(QStringLiteral("mapCounts"));
+    ASSERT_NE(counts, nullptr);
+    QElapsedTimer clock;
+    clock.start();
+    int textChanges = 0, viewChanges = 0, refreshes = 0;
+    QString text = counts->text();
+    std::uint64_t shown = w.mapDock()->view()->model().shownVersion();
+    while (clock.elapsed() < 150) {
+        const std::uint64_t before = feeder->counters().mapped;
+        ASSERT_TRUE(waitFor([&] { return feeder->counters().mapped > before; }, 10000));
+        w.mapDock()->refresh();
+        ++refreshes;
+        textChanges += counts->text() != text;
+        text = counts->text();
+        viewChanges += w.mapDock()->view()->model().shownVersion() != shown;
+        shown = w.mapDock()->view()->model().shownVersion();
+    }
+    ASSERT_GT(refreshes, 5);
+    EXPECT_LE(textChanges, 150 / MapDock::kTextIntervalMs + 1) << refreshes << " refreshes";
+    EXPECT_EQ(viewChanges, refreshes) << "the view took every refresh's new measurements";
+    session.stop();
 }

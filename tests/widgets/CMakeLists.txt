@@ -13,6 +13,7 @@ radar_add_test_suite(widgets_tests
     parametermodel_test.cpp
     plots_test.cpp
     presetstore_test.cpp
+    steadylabel_test.cpp
     tracestatistics_test.cpp
     waterfallbuffer_test.cpp
   LIBS radar_widgets radar_test_qtsupport Qt6::Test)

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <set>
 #include <utility>
 
@@ -148,4 +149,46 @@ TEST(MapTiles, AFixedSnapshotIsDrawnOnceInAlignedTiles)
     EXPECT_EQ(model.tiles().bounds().y1, 127);
     EXPECT_FALSE(model.poll());
     EXPECT_EQ(counting->snapshots, 6);
+}
+
+TEST(MapTiles, ABudgetSpreadsTheRedrawOverPollsAndEndsWithTheSamePicture)
+{
+    auto mapper = hallMapper(200);
+    auto counting = std::make_shared<CountingSource>(std::make_shared<MapperSource>(mapper));
+    MapViewModel budgeted;
+    budgeted.setSource(counting);
+    const PollBudget budget{5, std::numeric_limits<double>::infinity()};
+    ASSERT_TRUE(budgeted.poll(budget));
+    EXPECT_EQ(budgeted.lastPollTiles(), 5u);
+    const std::size_t left = budgeted.pendingTiles();
+    ASSERT_GT(left, 5u) << "the hall has more changed tiles than one budget";
+    EXPECT_TRUE(budgeted.hasMap()) << "the bounds are known from the first poll";
+
+    // New measurements meanwhile: their tiles join the queue once, however often they change.
+    mapHall(*mapper, 200, 20, 400);
+    int polls = 1;
+    while (budgeted.pendingTiles() > 0 || budgeted.shownVersion() != mapper->version()) {
+        ASSERT_TRUE(budgeted.poll(budget));
+        EXPECT_LE(budgeted.lastPollTiles(), 5u);
+        ASSERT_LT(++polls, 1000);
+    }
+    EXPECT_FALSE(budgeted.poll(budget)) << "nothing left, nothing new";
+
+    MapViewModel whole;
+    whole.setSource(std::make_shared<MapperSource>(mapper));
+    ASSERT_TRUE(whole.poll());
+    EXPECT_EQ(whole.pendingTiles(), 0u) << "no budget: everything in one poll";
+    expectSameImages(budgeted.tiles(), whole.tiles());
+    EXPECT_GE(polls, int(left / 5));
+}
+
+TEST(MapTiles, ATimeBudgetStopsAfterTheChunkThatSpentIt)
+{
+    auto mapper = hallMapper(200);
+    MapViewModel model;
+    model.setSource(std::make_shared<MapperSource>(mapper));
+    // No time at all: one chunk (16 tiles) is drawn, so a slow machine still makes progress.
+    ASSERT_TRUE(model.poll({SIZE_MAX, 0.0}));
+    EXPECT_EQ(model.lastPollTiles(), 16u);
+    EXPECT_GT(model.pendingTiles(), 0u);
 }

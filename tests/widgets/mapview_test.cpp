@@ -182,6 +182,12 @@ TEST(MapView, RepaintsOnlyWhenSomethingChanged)
     v.show();
     for (int i = 0; i < 5; ++i)
         QApplication::processEvents();
+    // A refresh redraws a budget of tiles: the first ones draw the rest of the new map.
+    for (int i = 0; i < 100 && v.model().pendingTiles() > 0; ++i) {
+        v.refresh();
+        QApplication::processEvents();
+    }
+    ASSERT_EQ(v.model().pendingTiles(), 0u);
     const auto painted = v.paintCount();
     EXPECT_GT(painted, 0u);
     for (int i = 0; i < 5; ++i) {
