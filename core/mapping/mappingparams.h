@@ -75,9 +75,9 @@ struct MappingParams {
     bool focusFreeMapWalls = true;     // behind a wall the map holds (p > focusShadowP), the free
                                        // bound is that behind one echo, even where the profile missed it
     double focusFreeRayDeg = 1.0;      // ... walls found along rays this far apart
-    double focusBridgeM = 1.0;         // wall gaps up to this wide between agreeing cells are filled (0 = off)
-    double focusBridgeDeg = 8.0;       // ... when their normals agree within this
-    double focusBridgeFreeP = 0.27;    // ... and no gap cell was seen freer than this
+    double focusBridgeM = 1.1;         // wall gaps up to this wide between agreeing cells are filled (0 = off)
+    double focusBridgeDeg = 12.0;      // ... when their normals agree within this
+    double focusBridgeFreeP = 0.125;   // ... and no gap cell is this free (at the free bound: a real gap)
     double focusRangeRefM = 8.0;       // echoes beyond this range weigh focusRangeRefM / r (0 = off)
     double focusShadowP = 0.65;        // no echo is placed behind a cell above this p (1 = off)
     double focusShadowMarginM = 0.3;   // ... nearer than the echo by more than this

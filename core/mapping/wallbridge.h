@@ -12,9 +12,10 @@ namespace radar::mapping {
 
 struct BridgeOptions {
     float confidentLogOdds = 0.619f; // a cell above this (p > 0.65, the PGM's occupied) is an end
-    float freeLogOdds = -1.0f;       // a gap cell below this (p < 0.27) was seen free: no bridge
-    double maxGapM = 0.8;            // widest gap bridged
-    double normalTolDeg = 20.0;      // the ends' normals agree within this, and the line joining
+    float freeLogOdds = -1.946f;     // a gap cell below this (p < 0.125, at the free bound of
+                                     // 0.12) was seen free from every side: no bridge
+    double maxGapM = 1.1;            // widest gap bridged
+    double normalTolDeg = 12.0;      // the ends' normals agree within this, and the line joining
                                      // them is perpendicular to their mean normal within this
 };
 

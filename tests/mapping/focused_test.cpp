@@ -456,6 +456,16 @@ void dash(MapGrid &g, int x0, int x1, int y, float level, double nx = 0, double 
     }
 }
 
+// The options the cases below are computed for: gaps up to 0.8 m, 20 deg, p 0.27 free.
+BridgeOptions caseOptions()
+{
+    BridgeOptions o;
+    o.maxGapM = 0.8;
+    o.normalTolDeg = 20.0;
+    o.freeLogOdds = -1.0f;
+    return o;
+}
+
 } // namespace
 
 TEST(WallBridge, FillsTheGapBetweenTwoDashesOfOneWall)
@@ -467,7 +477,7 @@ TEST(WallBridge, FillsTheGapBetweenTwoDashesOfOneWall)
     dash(g, 10, 19, 20, 3.0f);
     dash(g, 30, 39, 20, 2.0f);
     const std::vector<float> before = g.occupancy();
-    EXPECT_EQ(bridgeWall(g, 12, 20, BridgeOptions{}), 10);
+    EXPECT_EQ(bridgeWall(g, 12, 20, caseOptions()), 10);
     for (int x = 20; x <= 29; ++x) {
         EXPECT_FLOAT_EQ(g.occupancy()[g.index(x, 20)], 2.0f) << x;
         EXPECT_FLOAT_EQ(g.normalY()[g.index(x, 20)], -1.0f) << x;
@@ -476,12 +486,12 @@ TEST(WallBridge, FillsTheGapBetweenTwoDashesOfOneWall)
     for (std::size_t i = 0; i < before.size(); ++i)
         changed += before[i] != g.occupancy()[i];
     EXPECT_EQ(changed, 10);
-    EXPECT_EQ(bridgeWall(g, 12, 20, BridgeOptions{}), 0); // bridged: nothing left to fill
+    EXPECT_EQ(bridgeWall(g, 12, 20, caseOptions()), 0); // bridged: nothing left to fill
 }
 
 TEST(WallBridge, LeavesDoorwaysCornersFreeGapsAndUnseenGapsOpen)
 {
-    BridgeOptions o; // 0.8 m, 20 deg
+    BridgeOptions o = caseOptions(); // 0.8 m, 20 deg, p 0.27
     {
         MapGrid g = bridgeGrid(); // a gap of 18 cells = 0.9 m > 0.8 m: a doorway
         dash(g, 10, 19, 20, 3.0f);
@@ -521,6 +531,34 @@ TEST(WallBridge, LeavesDoorwaysCornersFreeGapsAndUnseenGapsOpen)
         MapGrid g = bridgeGrid(); // not a confident cell: nothing to bridge from
         dash(g, 10, 19, 20, 0.5f);
         dash(g, 30, 39, 20, 3.0f);
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 0);
+    }
+}
+
+TEST(WallBridge, TheMappersDefaultsLeaveADoorwayAndAFreeGapOpen)
+{
+    // BridgeOptions{} = the mapper's defaults (1.1 m, 12 deg, p 0.125). l-hall's doorway is
+    // 1.2 m wide: dashes ending at x 19 and starting at x 44 (24 cells between them) stay
+    // apart; a 1.0 m gap (x 20..39) is bridged unless one of its cells is at the free bound.
+    const BridgeOptions o;
+    {
+        MapGrid g = bridgeGrid();
+        dash(g, 10, 19, 20, 3.0f);
+        dash(g, 44, 50, 20, 3.0f);
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 0);
+    }
+    {
+        MapGrid g = bridgeGrid();
+        dash(g, 10, 19, 20, 3.0f);
+        dash(g, 40, 50, 20, 3.0f);
+        g.occupancy()[g.index(30, 20)] = std::log(0.2f / 0.8f); // seen free, but not at the bound
+        EXPECT_EQ(bridgeWall(g, 12, 20, o), 20);
+    }
+    {
+        MapGrid g = bridgeGrid();
+        dash(g, 10, 19, 20, 3.0f);
+        dash(g, 40, 50, 20, 3.0f);
+        g.occupancy()[g.index(30, 20)] = std::log(0.12f / 0.88f); // at the free bound
         EXPECT_EQ(bridgeWall(g, 12, 20, o), 0);
     }
 }

@@ -140,9 +140,9 @@ TEST(RadarMap, FocusedBeatsTheThesisOnEveryShippedDrive)
     // Simulator, processing and mapping end to end, one parameter set: on every shipped drive
     // the focused algorithm (the default) keeps most of the walls and draws far fewer false
     // cells than the thesis'. Measured at 50 frames/s (docs/mapping.md), focused / thesis:
-    // precision 0.822 / 0.426, 0.585 / 0.085, 0.834 / 0.409, 0.861 / 0.278; recall 0.894 /
-    // 0.987, 0.840 / 0.777, 0.903 / 1.000, 0.852 / 1.000 (entrance-hall, corridor-drive,
-    // pillar-room, l-hall); F1 0.26 to 0.53 above the thesis'. The goals (F1 >= 0.8
+    // precision 0.813 / 0.426, 0.639 / 0.085, 0.836 / 0.409, 0.871 / 0.278; recall 0.894 /
+    // 0.987, 0.852 / 0.777, 0.903 / 1.000, 0.913 / 1.000 (entrance-hall, corridor-drive,
+    // pillar-room, l-hall); F1 0.26 to 0.58 above the thesis'. The goals (F1 >= 0.8
     // with precision >= 0.7 everywhere, recall within 0.05 of the thesis') are not all met
     // yet: docs/mapping.md lists which and why.
     for (const char *scene : {"entrance-hall", "corridor-drive", "pillar-room", "l-hall"}) {
@@ -150,11 +150,11 @@ TEST(RadarMap, FocusedBeatsTheThesisOnEveryShippedDrive)
         ASSERT_GE(focused.precision, 0.0) << scene;
         ASSERT_GE(thesis.precision, 0.0) << scene;
         EXPECT_GT(focused.f1(), thesis.f1() + 0.2) << scene;
-        EXPECT_GT(focused.f1(), 0.65) << scene;
+        EXPECT_GT(focused.f1(), 0.7) << scene;
         EXPECT_GT(focused.precision, thesis.precision + 0.35) << scene;
-        EXPECT_GT(focused.precision, 0.55) << scene;
-        EXPECT_GT(focused.recall, 0.82) << scene;
-        EXPECT_GT(focused.recall, thesis.recall - 0.15) << scene;
+        EXPECT_GT(focused.precision, 0.6) << scene;
+        EXPECT_GT(focused.recall, 0.83) << scene;
+        EXPECT_GT(focused.recall, thesis.recall - 0.12) << scene;
     }
 }
 
