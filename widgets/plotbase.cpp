@@ -11,6 +11,10 @@ PlotBase::PlotBase(QWidget *parent)
     // Antialiased thousands of points cost more than the whole rest of a frame.
     setNotAntialiasedElements(QCP::aeAll);
     setAntialiasedElement(QCP::aeItems, false);
+    // A replot marks the plot for the window's next paint (update()) instead of painting and
+    // flushing it there and then (repaint(), QCustomPlot's default): the display tick's plots
+    // and map then reach the screen in one flush, not one each.
+    setPlottingHint(QCP::phImmediateRefresh, false);
     setFocusPolicy(Qt::StrongFocus);
     setBackground(QColor(250, 250, 250));
     styleAxis(xAxis);

@@ -5,6 +5,7 @@
 #include "testsignals.h"
 #include "waterfallwidget.h"
 
+#include <QApplication>
 #include <QTest>
 
 #include <gtest/gtest.h>
@@ -117,4 +118,21 @@ TEST(PlotBase, RKeyResetsAZoomedView)
     QTest::keyClick(&plot, Qt::Key_A);
     EXPECT_TRUE(plot.marker(0).set);
     EXPECT_NEAR(plot.marker(0).rangeM, 6.0, 2.0 * (plot.xAxis->range().size() / 600.0));
+}
+
+// A replot is painted with the rest of the window (one flush per display tick), not there and
+// then: QCustomPlot's default repaint() flushed each plot on its own.
+TEST(PlotBase, AReplotPaintsWithTheWindowsNextUpdate)
+{
+    RadarConfig config;
+    std::unique_ptr<LiveData> data(fedData(config, 2, 4.0));
+    ProfilePlot plot(data.get());
+    plot.resize(600, 300);
+    plot.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
+    QApplication::processEvents();
+    const std::uint64_t before = plot.paintCount();
+    plot.replot(QCustomPlot::rpRefreshHint);
+    EXPECT_EQ(plot.paintCount(), before) << "painted inside replot()";
+    ASSERT_TRUE(QTest::qWaitFor([&] { return plot.paintCount() > before; }, 2000));
 }
