@@ -13,6 +13,7 @@ namespace {
 float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
 
 constexpr int kDirSteps = 256; // |cos phi| table resolution
+constexpr std::uint16_t kSeen = 1, kSeenFree = 2; // scanned bits: covered; carved by a miss that could see
 
 } // namespace
 
@@ -237,6 +238,9 @@ void FocusedMapper::carveFree(const BeamShape &beam)
     const float rayScale = rays > 1 ? static_cast<float>(rays - 1) / (2.0f * tanH) : 0.0f;
     const float wallMargin = static_cast<float>(m_params.focusFreeMarginM);
     const float nearestWall = rays > 0 ? *std::min_element(m_wallD.begin(), m_wallD.end()) - wallMargin : 1e30f;
+    // A profile without any echo shows free space only near the sensor (focusMissRangeM): its
+    // beam may run along a wall at a grazing angle, through it beyond a few metres.
+    const float blindD = m_zones.empty() ? static_cast<float>(m_params.focusMissRangeM) : 1e30f;
     forEachBeamRow(m_grid, b, [&](std::size_t first, int count, float dx0, float dy) {
         for (int k = 0; k < count; ++k) {
             const float dx = dx0 + static_cast<float>(k) * res;
@@ -245,7 +249,7 @@ void FocusedMapper::carveFree(const BeamShape &beam)
             if (along <= 0.0f || std::abs(cross) > along * tanH || d2 > rEnd2)
                 continue;
             const std::size_t c = first + static_cast<std::size_t>(k);
-            seen[c] = 1;
+            seen[c] |= kSeen;
             const float d = std::sqrt(d2);
             const int e = static_cast<int>(d * invStep + 0.5f);
             if (e >= entries || m_freeW[e] <= 0.0f)
@@ -260,6 +264,12 @@ void FocusedMapper::carveFree(const BeamShape &beam)
                 if (d > m_wallD[static_cast<std::size_t>(ray)] - wallMargin)
                     floor = m_freeFloorWall[e];
             }
+            // A miss the map may show as free: at the full bound, within focusMissRangeM if the
+            // profile has no echo at all, and nearer than every wall the map holds in the beam
+            // (the rays of a wall mapped in dashes slip through its gaps, and a beam whose flank
+            // crossed a wall there saw through it).
+            if (floor == m_lMin && d <= blindD && d <= nearestWall)
+                seen[c] |= kSeenFree;
             if (!(L[c] > floor))
                 continue;
             // Only the bound: the misses still clear a false echo placed there at full weight
@@ -326,7 +336,7 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
             L[c] = static_cast<float>(std::min<double>(L[c] + hit * w, m_lMax));
             nx[c] -= static_cast<float>(w * dx / d);
             ny[c] -= static_cast<float>(w * dy / d);
-            seen[c] = 1;
+            seen[c] |= kSeen;
         }
 }
 
@@ -441,11 +451,27 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
 
 void FocusedMapper::fillLayers(MapSnapshot &s, unsigned layers) const
 {
-    if (layers & Occupancy)
+    if (layers & Occupancy) {
         copyRegion(m_grid.occupancy(), s.occupancy, s,
                    [](float l) { return static_cast<float>(1.0 / (1.0 + std::exp(-double(l)))); });
+        // Shown free only where a miss could have seen a wall (kSeenFree, see carveFree); any
+        // other seen cell at most as free as behind one echo ("unknown" in the PGM). The misses
+        // that could not still clear false echoes in the log-odds (that is what keeps the
+        // precision), they only show no free space behind walls a beam ran along or through.
+        const float blind = static_cast<float>(1.0 / (1.0 + std::exp(-double(m_lMin) * std::pow(10.0, m_params.focusPassDb / 10.0))));
+        const std::uint16_t *bits = m_grid.scanned().data();
+        for (int row = 0; row < s.height; ++row) {
+            const std::size_t from = m_grid.index(s.originX, s.originY + row);
+            float *out = s.occupancy.data() + static_cast<std::size_t>(row) * s.width;
+            for (int col = 0; col < s.width; ++col) {
+                const std::uint16_t b = bits[from + col];
+                if (b != 0 && !(b & kSeenFree))
+                    out[col] = std::max(out[col], blind);
+            }
+        }
+    }
     if (layers & Directions)
-        copyRegion(m_grid.scanned(), s.directions, s, [](std::uint16_t b) { return static_cast<std::uint8_t>(b); });
+        copyRegion(m_grid.scanned(), s.directions, s, [](std::uint16_t b) { return static_cast<std::uint8_t>(b & kSeen); });
     if (layers & Normals) {
         // The accumulated normal as a unit vector (0, 0 where no echo was placed).
         copyRegion(m_grid.normalX(), s.normalX, s, [](float v) { return v; });

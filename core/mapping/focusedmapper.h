@@ -4,8 +4,11 @@
 // views (echobearing.h); its occupied evidence goes only there, scaled by its level and by how
 // new the view is (a turn in place repeats one view many times); free evidence is carved up to
 // the first echo, attenuated through each echo the beam passed, bounded by that attenuation,
-// and weighted by the cell's normal (a miss at a grazing angle says nothing about a wall).
-// Cells keep log-odds, the accumulated normal and whether they were seen.
+// and weighted by the cell's normal (a miss at a grazing angle says nothing about a wall). The
+// map shows as free only what a miss could have seen (near the sensor when the profile has no
+// echo at all, nearer than the walls the map holds in the beam); elsewhere the misses clear
+// false echoes but show at most "unknown". Cells keep log-odds, the accumulated normal, whether
+// they were seen and whether such a miss saw them free.
 
 #include "echobearing.h"
 #include "mapper.h"

@@ -85,6 +85,7 @@ const std::vector<Field> &fields()
         {"focusFreeThroughExp", &MappingParams::focusFreeThroughExp},
         {"focusFreeBeyondScale", &MappingParams::focusFreeBeyondScale},
         {"focusFreeBeyondM", &MappingParams::focusFreeBeyondM},
+        {"focusMissRangeM", &MappingParams::focusMissRangeM},
     };
     return table;
 }
@@ -194,6 +195,7 @@ std::string validate(const MappingParams &p)
         range("focusFreeThroughExp", p.focusFreeThroughExp, 0.0, 10.0, "0 to 10"),
         range("focusFreeBeyondScale", p.focusFreeBeyondScale, 0.0, 1000.0, "0 (off) to 1000"),
         range("focusFreeBeyondM", p.focusFreeBeyondM, 0.0, 25.0, "0 to 25 m"),
+        range("focusMissRangeM", p.focusMissRangeM, 0.0, 100.0, "0 to 100 m"),
     };
     for (const std::string &c : checks)
         if (!c.empty())

@@ -85,6 +85,8 @@ struct MappingParams {
     double focusFreeThroughExp = 0.5;  // a miss behind k echoes weighs (10^(focusPassDb/10))^(k exp)
     double focusFreeBeyondScale = 2.5; // behind the last echo, times this (at most a full miss) ...
     double focusFreeBeyondM = 6.0;     // ... up to this far behind it
+    double focusMissRangeM = 2.0;      // the misses of a profile without any echo show as free only
+                                       // this close (a wall along the beam answers nothing)
 
     int directionBins() const;      // ceil(360 / directionBinDeg)
     double stepM() const { return interpolationStepM > 0 ? interpolationStepM : resolutionM / 2; }

@@ -1,7 +1,7 @@
 // The focused algorithm, part by part against hand-computed cases: the bearing of a point
 // target from a simulated sweep, free space behind a wall, the rate limit of a turn in place,
 // level weighting, range weighting, misses at grazing angles and behind walls the map holds,
-// and the wall bridge.
+// a drive along a wall that never answers, and the wall bridge.
 
 #include "derivedparams.h"
 #include "echobearing.h"
@@ -277,7 +277,7 @@ TEST(FocusedMapper, NamedAndParsedLikeTheOthers)
     EXPECT_NE(error.find("focusResidualDb"), std::string::npos) << error;
     EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusHistory", 16}}, p, error)) << error;
     EXPECT_EQ(p.focusHistory, 16);
-    for (const char *key : {"focusBridgeM", "focusBridgeDeg", "focusBridgeFreeP", "focusRangeRefM", "focusFreeRayDeg"}) {
+    for (const char *key : {"focusBridgeM", "focusBridgeDeg", "focusBridgeFreeP", "focusRangeRefM", "focusFreeRayDeg", "focusMissRangeM"}) {
         EXPECT_FALSE(paramsFromJson(nlohmann::json{{key, -1.0}}, p, error)) << key;
         EXPECT_NE(error.find(key), std::string::npos) << error;
     }
@@ -432,6 +432,84 @@ TEST(FocusedMapper, BehindAWallTheMapHoldsNothingBecomesFreeWhenAProfileMissesIt
     EXPECT_GT(atWall[0], 0.65);
     EXPECT_NEAR(behind[0], bound, 0.01);
     EXPECT_LT(behind[1], 0.196); // the rule, not something else, keeps it unknown
+}
+
+TEST(FocusedMapper, AGrazingDriveAlongAWallLeavesWhatIsBehindItUnknown)
+{
+    // The beam points along a smooth wall 1 m to the side (heading 0, wall at y = 1, no diffuse
+    // floor): no profile has any echo, though from 4.3 m on (1 / tan 13 deg) the wall lies in
+    // the beam. Such misses clear false echoes, but show as free only within
+    // focusMissRangeM (2 m) of the sensor; beyond, a cell is shown at most as free as behind
+    // one echo, 1 / (1 + exp(-0.16 logit 0.12)) = 0.42, "unknown" in the PGM. With the limit
+    // at 25 m (every miss shows), the cells behind the wall are free (p < 0.196).
+    Surface side = wall(-2.0, 1.0, 40.0, 1.0);
+    side.reflectivityDb = -200.0;
+    side.diffuseDb = -200.0;
+    const GroundTruth truth = {side};
+    const std::vector<SensorPose> drive = straightDrive(0, 0, 4, 0, 0.0, 200);
+    float near[2] = {0, 0}, behind[2][3] = {};
+    bool placed = false;
+    for (int k = 0; k < 2; ++k) {
+        IdealProfiler prof(truth, {});
+        MappingParams params;
+        if (k == 1)
+            params.focusMissRangeM = 25.0;
+        FocusedMapper mapper(params);
+        std::string error;
+        for (const SensorPose &p : drive) {
+            ASSERT_TRUE(mapper.integrate(prof.measure(p), error)) << error;
+            placed |= !mapper.lastPlaced().empty();
+        }
+        const MapSnapshot s = mapper.snapshot();
+        near[k] = occupancyAt(s, 5.5, 0.0); // 1.5 m ahead of the last pose
+        int j = 0;
+        for (double x : {10.0, 14.0, 18.0}) {
+            bool observed = false;
+            behind[k][j++] = occupancyAt(s, x, 1.5, &observed);
+            EXPECT_TRUE(observed) << x; // in the beam, so seen: unknown, not unobserved
+        }
+    }
+    EXPECT_FALSE(placed); // the profiles really had no echo
+    const double bound = 1.0 / (1.0 + std::exp(-std::log(0.12 / 0.88) * std::pow(10.0, -0.8)));
+    EXPECT_LT(near[0], 0.196);
+    for (int j = 0; j < 3; ++j) {
+        EXPECT_NEAR(behind[0][j], bound, 0.01) << j;
+        EXPECT_LT(behind[1][j], 0.196) << j; // the limit, not something else, keeps it unknown
+    }
+}
+
+TEST(FocusedMapper, ShowsNoFreeSpaceBeyondTheNearestWallTheMapHoldsInTheBeam)
+{
+    // A wall at 3 m covers the left half of the beam (y >= 0.3), mapped in a first pass; then
+    // the profiles see only a far wall at 10 m (as the ones that miss a dashed wall through its
+    // gaps). The cell (5, -0.8) lies in the beam's right half, not behind the wall on its own
+    // ray, but beyond the nearest wall in the beam: the misses still clear it (what a false
+    // echo there would need), yet it is shown at most as free as behind one echo (0.42), since
+    // the rays of a wall mapped in dashes slip through the gaps. In front of the wall, free;
+    // without the walls the map holds (focusFreeMapWalls off), the cell is shown free.
+    const GroundTruth near = {wall(3.0, 0.3, 3.0, 4.0), wall(10.0, -6.0, 10.0, 6.0, -40.0)};
+    const GroundTruth far = {wall(10.0, -6.0, 10.0, 6.0, -40.0)};
+    float beside[2] = {0, 0}, front[2] = {0, 0}, atWall[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+        IdealProfiler withWall(near, {}), without(far, {});
+        MappingParams params;
+        params.focusFreeMapWalls = k == 0;
+        auto mapper = makeMapper(Algorithm::Focused, params);
+        std::string error;
+        for (const SensorPose &p : straightDrive(0, 0.0, 0, 1.2, 0.0, 60)) // the wall mapped first
+            ASSERT_TRUE(mapper->integrate(withWall.measure(p), error));
+        for (const SensorPose &p : straightDrive(0, 0.0, 0, 0.2, 0.0, 100))
+            ASSERT_TRUE(mapper->integrate(without.measure(p), error));
+        const MapSnapshot s = mapper->snapshot();
+        front[k] = occupancyAt(s, 1.5, 0.0);
+        atWall[k] = maxOccupancy(s, 2.9, 3.1, 0.6, 1.0);
+        beside[k] = occupancyAt(s, 5.0, -0.8);
+    }
+    const double bound = 1.0 / (1.0 + std::exp(-std::log(0.12 / 0.88) * std::pow(10.0, -0.8)));
+    EXPECT_LT(front[0], 0.196);
+    EXPECT_GT(atWall[0], 0.65);
+    EXPECT_NEAR(beside[0], bound, 0.01);
+    EXPECT_LT(beside[1], 0.196);
 }
 
 namespace {
