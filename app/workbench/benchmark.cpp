@@ -67,6 +67,7 @@ Benchmark::Sample Benchmark::sample() const
     s.waterfallPaints = m_window->waterfallPaints();
     s.ifPaints = m_window->ifPaints();
     s.displayTicks = m_window->displayTicks();
+    s.idleTicks = m_window->ticksWithoutNewFrames();
     if (const MapFeeder *map = m_session->map()) {
         s.mapped = map->counters().mapped;
         s.mapperCpuS = map->workerCpuSeconds();
@@ -143,8 +144,11 @@ QString Benchmark::mapReport(const Sample &end, double t) const
                              (end.mapped - m_start.mapped) / t, static_cast<unsigned long long>(c.mapped),
                              static_cast<unsigned long long>(c.queued), static_cast<unsigned long long>(c.noPose),
                              static_cast<unsigned long long>(c.rejected)) +
-           QString::asprintf("map paint_fps map=%.1f display_ticks=%.1f\n", (end.mapPaints - m_start.mapPaints) / t,
-                             (end.displayTicks - m_start.displayTicks) / t) +
+           // The plots repaint only on ticks that brought a new frame; two ticks close together
+           // (the timer catching up) may have none between them.
+           QString::asprintf("map paint_fps map=%.1f display_ticks=%.1f ticks_without_new_frames=%.1f\n",
+                             (end.mapPaints - m_start.mapPaints) / t, (end.displayTicks - m_start.displayTicks) / t,
+                             (end.idleTicks - m_start.idleTicks) / t) +
            // CPU per frame does not depend on how busy the machine is, the rates above do: the
            // frames per CPU second each part could take on a core of its own.
            QString::asprintf("map cpu_ms_per_frame mapper=%.3f gui_thread=%.3f process=%.3f\n", 1000 * (end.mapperCpuS - m_start.mapperCpuS) / frames,

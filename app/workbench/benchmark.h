@@ -25,7 +25,7 @@ public:
     struct Sample {
         double wallS = 0, threadCpuS = 0, processCpuS = 0;
         std::uint64_t frames = 0, profilePaints = 0, waterfallPaints = 0, ifPaints = 0;
-        std::uint64_t mapped = 0, mapPaints = 0, displayTicks = 0;
+        std::uint64_t mapped = 0, mapPaints = 0, displayTicks = 0, idleTicks = 0;
         double mapperCpuS = 0;
     };
     Sample sample() const;

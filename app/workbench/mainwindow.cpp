@@ -225,6 +225,8 @@ void MainWindow::displayTick()
     if (d->revision() != m_paintedRevision) {
         m_paintedRevision = d->revision();
         m_status->notePainted(d->newestFrame().tNs);
+    } else {
+        ++m_ticksWithoutNewFrames;
     }
 }
 

@@ -54,6 +54,8 @@ public:
     std::uint64_t ifPaints() const;
     // Ticks of the ~60 Hz display timer so far (each refreshes every registered view).
     std::uint64_t displayTicks() const { return m_displayTicks; }
+    // Ticks that found no frame newer than the last tick's (the plots had nothing to repaint).
+    std::uint64_t ticksWithoutNewFrames() const { return m_ticksWithoutNewFrames; }
 
     void restoreLayout();
 
@@ -112,6 +114,7 @@ private:
     QTimer m_statusTimer;
     std::uint64_t m_paintedRevision = 0;
     std::uint64_t m_displayTicks = 0;
+    std::uint64_t m_ticksWithoutNewFrames = 0;
 };
 
 } // namespace radar::workbench
