@@ -400,6 +400,24 @@ TEST(FocusedMapper, FarEchoesWeighLessByOneOverRange)
     }
 }
 
+namespace {
+// A focused map of `firstPass` through `withWall` (the wall mapped before the misses), with the
+// rule that bounds free space behind walls the map holds on or off.
+std::unique_ptr<Mapper> wallMappedFirst(bool freeMapWalls, IdealProfiler &withWall, const std::vector<SensorPose> &firstPass)
+{
+    MappingParams params;
+    params.focusFreeMapWalls = freeMapWalls;
+    auto mapper = makeMapper(Algorithm::Focused, params);
+    std::string error;
+    for (const SensorPose &p : firstPass)
+        EXPECT_TRUE(mapper->integrate(withWall.measure(p), error)) << error;
+    return mapper;
+}
+
+// What a cell behind one echo is shown at: 1 / (1 + exp(-0.16 logit 0.12)).
+double behindOneEcho() { return 1.0 / (1.0 + std::exp(-std::log(0.12 / 0.88) * std::pow(10.0, -0.8))); }
+} // namespace
+
 TEST(FocusedMapper, BehindAWallTheMapHoldsNothingBecomesFreeWhenAProfileMissesIt)
 {
     // A wall at 3 m, mapped in a first pass; then every other profile misses its echo (a dashed
@@ -414,12 +432,8 @@ TEST(FocusedMapper, BehindAWallTheMapHoldsNothingBecomesFreeWhenAProfileMissesIt
     float behind[2] = {0, 0}, front[2] = {0, 0}, atWall[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
         IdealProfiler withWall(near, {}), without(far, {});
-        MappingParams params;
-        params.focusFreeMapWalls = k == 0;
-        auto mapper = makeMapper(Algorithm::Focused, params);
+        auto mapper = wallMappedFirst(k == 0, withWall, straightDrive(0, -0.6, 0, 0.6, 0.0, 60));
         std::string error;
-        for (const SensorPose &p : straightDrive(0, -0.6, 0, 0.6, 0.0, 60)) // the wall mapped first
-            ASSERT_TRUE(mapper->integrate(withWall.measure(p), error));
         for (std::size_t i = 0; i < drive.size(); ++i)
             ASSERT_TRUE(mapper->integrate(i % 2 == 0 ? withWall.measure(drive[i]) : without.measure(drive[i]), error));
         const MapSnapshot s = mapper->snapshot();
@@ -427,7 +441,7 @@ TEST(FocusedMapper, BehindAWallTheMapHoldsNothingBecomesFreeWhenAProfileMissesIt
         atWall[k] = occupancyAt(s, 3.0, 0.0);
         behind[k] = occupancyAt(s, 5.0, 0.0);
     }
-    const double bound = 1.0 / (1.0 + std::exp(-std::log(0.12 / 0.88) * std::pow(10.0, -0.8)));
+    const double bound = behindOneEcho();
     EXPECT_LT(front[0], 0.196);
     EXPECT_GT(atWall[0], 0.65);
     EXPECT_NEAR(behind[0], bound, 0.01);
@@ -470,7 +484,7 @@ TEST(FocusedMapper, AGrazingDriveAlongAWallLeavesWhatIsBehindItUnknown)
         }
     }
     EXPECT_FALSE(placed); // the profiles really had no echo
-    const double bound = 1.0 / (1.0 + std::exp(-std::log(0.12 / 0.88) * std::pow(10.0, -0.8)));
+    const double bound = behindOneEcho();
     EXPECT_LT(near[0], 0.196);
     for (int j = 0; j < 3; ++j) {
         EXPECT_NEAR(behind[0][j], bound, 0.01) << j;
@@ -492,12 +506,8 @@ TEST(FocusedMapper, ShowsNoFreeSpaceBeyondTheNearestWallTheMapHoldsInTheBeam)
     float beside[2] = {0, 0}, front[2] = {0, 0}, atWall[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
         IdealProfiler withWall(near, {}), without(far, {});
-        MappingParams params;
-        params.focusFreeMapWalls = k == 0;
-        auto mapper = makeMapper(Algorithm::Focused, params);
+        auto mapper = wallMappedFirst(k == 0, withWall, straightDrive(0, 0.0, 0, 1.2, 0.0, 60));
         std::string error;
-        for (const SensorPose &p : straightDrive(0, 0.0, 0, 1.2, 0.0, 60)) // the wall mapped first
-            ASSERT_TRUE(mapper->integrate(withWall.measure(p), error));
         for (const SensorPose &p : straightDrive(0, 0.0, 0, 0.2, 0.0, 100))
             ASSERT_TRUE(mapper->integrate(without.measure(p), error));
         const MapSnapshot s = mapper->snapshot();
@@ -505,7 +515,7 @@ TEST(FocusedMapper, ShowsNoFreeSpaceBeyondTheNearestWallTheMapHoldsInTheBeam)
         atWall[k] = maxOccupancy(s, 2.9, 3.1, 0.6, 1.0);
         beside[k] = occupancyAt(s, 5.0, -0.8);
     }
-    const double bound = 1.0 / (1.0 + std::exp(-std::log(0.12 / 0.88) * std::pow(10.0, -0.8)));
+    const double bound = behindOneEcho();
     EXPECT_LT(front[0], 0.196);
     EXPECT_GT(atWall[0], 0.65);
     EXPECT_NEAR(beside[0], bound, 0.01);

@@ -13,15 +13,6 @@
 using namespace radar::mapping;
 using namespace radar::mapping::test;
 
-namespace {
-MappingParams fine()
-{
-    MappingParams p;
-    p.resolutionM = 0.05;
-    return p;
-}
-} // namespace
-
 TEST(MapGrid, AGrownCopyEqualsGrowingInPlaceAndLeavesTheSourceAlone)
 {
     MapGrid g(0.05, 64, MapGrid::All, 0.5f);
@@ -66,7 +57,7 @@ TEST(Mapper, AWaitingReaderGoesBeforeTheWritersNextMeasurement)
     GroundTruth truth = {wall(8.0, -10.0, 8.0, 10.0)};
     IdealProfiler prof(truth, {});
     for (const Algorithm a : {Algorithm::Radar, Algorithm::LogOdds}) {
-        auto mapper = makeMapper(a, fine());
+        auto mapper = makeMapper(a, MappingParams{});
         std::vector<Measurement> ms;
         for (const SensorPose &pose : straightDrive(0, -5, 0, 5, 0.0, 100))
             ms.push_back(prof.measure(pose));
@@ -100,7 +91,7 @@ TEST(Mapper, SeveralRegionsComeFromOneState)
 {
     GroundTruth truth = {wall(8.0, -10.0, 8.0, 10.0)};
     IdealProfiler prof(truth, {});
-    auto mapper = makeMapper(Algorithm::Radar, fine());
+    auto mapper = makeMapper(Algorithm::Radar, MappingParams{});
     std::vector<Measurement> ms;
     for (const SensorPose &p : straightDrive(0, -5, 0, 5, 0.0, 120))
         ms.push_back(prof.measure(p));
@@ -137,7 +128,7 @@ TEST(Mapper, ReadersSeeWholeMeasurementsWhileTheMapGrows)
 {
     GroundTruth truth = {wall(-20.0, 3.0, 60.0, 3.0)};
     IdealProfiler prof(truth, {});
-    auto mapper = makeMapper(Algorithm::Radar, fine());
+    auto mapper = makeMapper(Algorithm::Radar, MappingParams{});
     std::vector<Measurement> ms;
     // Along the wall and out of the first tiles again and again: the arrays grow under the reader.
     for (const SensorPose &p : straightDrive(0, 0, 40, 0, 90.0, 200))

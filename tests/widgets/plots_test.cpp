@@ -99,13 +99,24 @@ TEST(WaterfallWidget, ReadoutNamesRangeTimeAndLevelUnderTheMouse)
     EXPECT_DOUBLE_EQ(w.viewToM(), 0.0);
 }
 
+namespace {
+// A profile plot of two fed frames, shown at 600 x 300.
+struct ShownProfile {
+    RadarConfig config;
+    std::unique_ptr<LiveData> data{fedData(config, 2, 4.0)};
+    ProfilePlot plot{data.get()};
+    ShownProfile()
+    {
+        plot.resize(600, 300);
+        plot.show();
+    }
+};
+} // namespace
+
 TEST(PlotBase, RKeyResetsAZoomedView)
 {
-    RadarConfig config;
-    std::unique_ptr<LiveData> data(fedData(config, 2, 4.0));
-    ProfilePlot plot(data.get());
-    plot.resize(600, 300);
-    plot.show();
+    ShownProfile shown;
+    ProfilePlot &plot = shown.plot;
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
     plot.refresh();
     const QCPRange home = plot.xAxis->range();
@@ -124,11 +135,8 @@ TEST(PlotBase, RKeyResetsAZoomedView)
 // then: QCustomPlot's default repaint() flushed each plot on its own.
 TEST(PlotBase, AReplotPaintsWithTheWindowsNextUpdate)
 {
-    RadarConfig config;
-    std::unique_ptr<LiveData> data(fedData(config, 2, 4.0));
-    ProfilePlot plot(data.get());
-    plot.resize(600, 300);
-    plot.show();
+    ShownProfile shown;
+    ProfilePlot &plot = shown.plot;
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&plot));
     QApplication::processEvents();
     const std::uint64_t before = plot.paintCount();
