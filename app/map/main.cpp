@@ -4,6 +4,7 @@
 #include "mapinputs.h"
 #include "mapoptions.h"
 #include "mapquality.h"
+#include "qualityimage.h"
 #include "jsonparse.h"
 #include "mapwriter.h"
 #include "scene.h"
@@ -52,6 +53,11 @@ bool evaluate(const mapapp::MapOptions &o, const mapping::MappingParams &params,
     const mapping::MapQuality r = mapping::evaluateMap(snapshot, truth, snapshot.trajectory, q);
     std::printf("precision=%.3f recall=%.3f occupied=%d seeable=%d tolerance=%.2f\n", r.precision, r.recall,
                 r.occupiedCells, r.seeableSamples, q.toleranceM);
+    if (!o.evaluateImage.empty()
+        && !mapping::writePng(mapping::qualityImage(snapshot, truth, r, q, o.scale), o.evaluateImage, error)) {
+        std::cerr << "radar-map: " << error << "\n";
+        return false;
+    }
     return true;
 }
 

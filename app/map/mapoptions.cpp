@@ -36,6 +36,9 @@ std::string mapUsage()
            "  --range-calibration FILE.json  the sensor's range calibration (radar-characterize range\n"
            "                       --save-calibration): echoes placed at (measured - offset) / scale\n"
            "  --evaluate           (--scene) print the map's precision and recall against the scene's walls\n"
+           "  --evaluate-image FILE.png  (--scene) also draw where the map is right and wrong: occupied\n"
+           "                       cells green near a true surface, red elsewhere; unmapped seeable\n"
+           "                       surface points blue; the true surfaces grey (implies --evaluate)\n"
            "  --normals            draw the estimated normals of occupied cells in the PNG\n"
            "  --scale N            PNG pixels per cell edge (default 1)\n"
            "  --help, --version\n\n"
@@ -120,6 +123,9 @@ std::optional<MapOptions> parseMapOptions(const std::vector<std::string> &args, 
             o.rangeCalibration = c;
         } else if (a == "--evaluate") {
             o.evaluate = true;
+        } else if (a == "--evaluate-image") {
+            if (!value(i, o.evaluateImage)) return std::nullopt;
+            o.evaluate = true;
         } else if (a == "--normals") {
             o.normals = true;
         } else {
@@ -134,7 +140,8 @@ std::optional<MapOptions> parseMapOptions(const std::vector<std::string> &args, 
         return std::nullopt;
     }
     if (o.evaluate && o.scene.empty()) {
-        error = "--evaluate needs --scene: a recording carries no true geometry";
+        error = std::string(o.evaluateImage.empty() ? "--evaluate" : "--evaluate-image")
+                + " needs --scene: a recording carries no true geometry";
         return std::nullopt;
     }
     if (o.out.empty()) {

@@ -26,6 +26,7 @@ struct MapOptions {
     std::optional<RangeCalibration> rangeCalibration;
     double rateHz = 0;          // --rate: scene frames per second; 0 = the module's frame rate
     bool evaluate = false;      // --evaluate: scene mode, print precision and recall
+    std::string evaluateImage;  // --evaluate-image FILE.png: where the map is right and wrong
     bool normals = false;       // --normals: draw estimated normals in the PNG
     int scale = 1;              // --scale: PNG pixels per cell
     bool help = false, version = false;

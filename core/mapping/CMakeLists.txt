@@ -20,6 +20,7 @@ add_library(radar_mapping STATIC
   measurement.cpp
   pngwriter.cpp
   profileinterpreter.cpp
+  qualityimage.cpp
   radarmapper.cpp
   tilelog.cpp
   wallbridge.cpp

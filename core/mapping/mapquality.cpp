@@ -92,7 +92,10 @@ MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const s
             if (!seeable(x, y, s, k, truth, poses, o))
                 continue;
             ++seen;
-            recalled += occupiedNear(map, x, y, o);
+            if (occupiedNear(map, x, y, o))
+                ++recalled;
+            else
+                q.missedPoints.push_back({x, y});
         }
         q.seeableSamples += seen;
         q.recalledSamples += recalled;

@@ -33,6 +33,7 @@ struct MapQuality {
     int occupiedCells = 0, occupiedNearTruth = 0;
     int seeableSamples = 0, recalledSamples = 0;
     std::vector<double> surfaceRecall; // per surface; -1 where the drive could see none of it
+    std::vector<std::array<double, 2>> missedPoints; // seeable surface points with no occupied cell near
 };
 
 MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const std::vector<SensorPose> &drive,

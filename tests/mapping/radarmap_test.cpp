@@ -74,6 +74,21 @@ TEST(RadarMap, SceneDriveWritesTheRosPairAndPng)
     EXPECT_EQ(slurp(prefix + ".png").substr(1, 3), "PNG");
 }
 
+TEST(RadarMap, EvaluateImageDrawsTheErrorsOfASceneDriveAndNeedsAScene)
+{
+    const std::string prefix = std::string(RADAR_BINARY_DIR) + "/radar-map-errors";
+    std::filesystem::remove(prefix + "-errors.png");
+    const Result r = run("--scene " + std::string(RADAR_SOURCE_DIR) + "/resources/scenes/entrance-hall.json --out " + prefix
+                         + " --resolution 0.1 --rate 5 --evaluate-image " + prefix + "-errors.png");
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_NE(r.out.find("precision="), std::string::npos) << "the image implies --evaluate";
+    EXPECT_EQ(slurp(prefix + "-errors.png").substr(1, 3), "PNG");
+    EXPECT_EQ(run("--recording a.sqlite --out c --evaluate-image d.png").status, 2);
+    EXPECT_EQ(run("--scene a.json --out c --evaluate-image").status, 2);
+    EXPECT_EQ(run("--scene " + std::string(RADAR_SOURCE_DIR) + "/resources/scenes/entrance-hall.json --out " + prefix
+                  + " --resolution 0.1 --rate 5 --evaluate-image /nonexistent/dir/e.png").status, 1);
+}
+
 namespace {
 
 struct Quality {
