@@ -18,15 +18,7 @@ namespace {
 // 4 m x 4 m of unknown cells, 0.1 m each: x from 0 to 4 m, y from -2 to 2 m.
 MapSnapshot unknownMap()
 {
-    MapSnapshot s;
-    s.resolution = 0.1;
-    s.originX = 0;
-    s.originY = -20;
-    s.width = 40;
-    s.height = 40;
-    s.occupancy.assign(s.cells(), 0.5f);
-    s.directions.assign(s.cells(), 1);
-    return s;
+    return seenMap(0.1, 0, -20, 40, 40, 0.5f);
 }
 
 // The wall x = 2, -1 < y < 1 drawn as occupied cells.

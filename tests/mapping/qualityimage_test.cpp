@@ -12,18 +12,10 @@ using namespace radar::mapping::test;
 
 namespace {
 
-// 6 m x 4 m, 0.1 m cells, seen everywhere: x from 0 to 6 m, y from -2 to 2 m.
-MapSnapshot seenMap()
+// 6 m x 4 m, 0.1 m cells, seen everywhere and not occupied: x from 0 to 6 m, y from -2 to 2 m.
+MapSnapshot freeMap()
 {
-    MapSnapshot s;
-    s.resolution = 0.1;
-    s.originX = 0;
-    s.originY = -20;
-    s.width = 60;
-    s.height = 40;
-    s.occupancy.assign(s.cells(), 0.3f);
-    s.directions.assign(s.cells(), 1);
-    return s;
+    return seenMap(0.1, 0, -20, 60, 40, 0.3f);
 }
 
 bool pixelIs(const RgbImage &img, int x, int y, const std::uint8_t c[3])
@@ -48,7 +40,7 @@ TEST(QualityImage, TrueFalseAndMissedShowInTheirColours)
     // The wall x = 2, -1 < y < 1, seen from the origin: the map holds its upper half only and
     // one false cell at (4.05, 1.05).
     const GroundTruth truth = {wall(2.0, -1.0, 2.0, 1.0)};
-    MapSnapshot s = seenMap();
+    MapSnapshot s = freeMap();
     for (int row = 0; row < s.height; ++row)
         if (s.cellCentreY(row) > 0 && s.cellCentreY(row) < 1)
             s.occupancy[s.index(20, row)] = 0.9f;
@@ -82,7 +74,7 @@ TEST(QualityImage, TrueFalseAndMissedShowInTheirColours)
 
 TEST(QualityImage, AReflectorCellIsTrueAndAnEmptyTruthKeepsTheWholeMap)
 {
-    MapSnapshot s = seenMap();
+    MapSnapshot s = freeMap();
     s.occupancy[s.index(30, 20)] = 0.9f; // (3.05, 0.05)
     QualityOptions o;
     o.pointTargets = {{3.0, 0.0}};

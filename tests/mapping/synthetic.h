@@ -25,6 +25,21 @@ inline Surface wall(double ax, double ay, double bx, double by, double transmitt
     return s;
 }
 
+// A map of w x h cells of `resolution` metres, column 0 / row 0 at world cell (originX, originY),
+// every cell seen (one direction) at probability p.
+inline MapSnapshot seenMap(double resolution, int originX, int originY, int w, int h, float p)
+{
+    MapSnapshot s;
+    s.resolution = resolution;
+    s.originX = originX;
+    s.originY = originY;
+    s.width = w;
+    s.height = h;
+    s.occupancy.assign(s.cells(), p);
+    s.directions.assign(s.cells(), 1);
+    return s;
+}
+
 // Poses from (x0, y0) to (x1, y1) in `n` steps with a fixed heading.
 inline std::vector<SensorPose> straightDrive(double x0, double y0, double x1, double y1, double headingDeg, int n)
 {
