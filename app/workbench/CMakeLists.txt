@@ -15,6 +15,7 @@ add_library(radar_workbench_lib STATIC
   mapfeeder.cpp
   mapparamsdialog.cpp
   options.cpp
+  poseagepoller.cpp
   posehealth.cpp
   rangecalibrationcontrol.cpp
   recording.cpp

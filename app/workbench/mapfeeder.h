@@ -69,6 +69,8 @@ public:
 
     Counters counters() const;
     const PoseHealth &poseHealth() const { return m_health; }
+    // The server's POSE:AGE? answer (PoseAgePoller), GUI thread.
+    void noteServerPoseAge(std::optional<double> ageS) { m_health.noteServerAge(ageS, PoseHealth::nowMs()); }
     // CPU time the worker thread used so far (the benchmark's per-frame cost of mapping).
     double workerCpuSeconds() const;
     // Until the worker has mapped everything queued; false on timeout (tests, export at quit).

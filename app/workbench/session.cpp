@@ -1,6 +1,7 @@
 #include "session.h"
 
 #include "mapfeeder.h"
+#include "poseagepoller.h"
 #include "recording.h"
 #include "replaycontroller.h"
 
@@ -71,6 +72,8 @@ MapFeeder *Session::enableMap()
     if (!m_map) {
         m_map = std::make_unique<MapFeeder>();
         addSink(m_map.get());
+        m_poseAge = std::make_unique<PoseAgePoller>(&m_client, [this](std::optional<double> ageS) { m_map->noteServerPoseAge(ageS); });
+        m_poseAge->setEnabled(true);
     }
     return m_map.get();
 }

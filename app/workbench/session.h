@@ -20,6 +20,7 @@
 namespace radar::workbench {
 
 class MapFeeder;
+class PoseAgePoller;
 class Recording;
 class ReplayController;
 
@@ -92,6 +93,7 @@ private:
     std::unique_ptr<Recording> m_recording;
     SinkList m_sinks;
     std::unique_ptr<MapFeeder> m_map;
+    std::unique_ptr<PoseAgePoller> m_poseAge; // after m_map and m_client: goes before them
     std::unique_ptr<ReplayController> m_replay;
     std::optional<RadarConfig> m_serverConfig;
     quint32 m_serverConfigId = 0;

@@ -191,6 +191,17 @@ void AcquisitionEngine::setPose(const Pose &pose)
 {
     std::lock_guard lock(m_mutex);
     m_pose = pose;
+    m_poseSetAt = std::chrono::steady_clock::now();
+}
+
+std::optional<double> AcquisitionEngine::poseAgeS() const
+{
+    if (m_backend->drivenPose(deviceNowS()))
+        return 0.0;
+    std::lock_guard lock(m_mutex);
+    if (!m_poseSetAt)
+        return std::nullopt;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - *m_poseSetAt).count();
 }
 
 Pose AcquisitionEngine::pose() const

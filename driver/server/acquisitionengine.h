@@ -55,6 +55,11 @@ public:
 
     void setPose(const Pose &pose);
     Pose pose() const;
+    // Seconds since the pose the frames carry was last given (POSE:AGE?): since the last POSE,
+    // 0 while a simulated drive stamps its own pose on every frame, nothing before either.
+    // A robot parked with its localisation running sends the same pose again and again: only
+    // this tells it from a localisation that stopped.
+    std::optional<double> poseAgeS() const;
 
     double nowS() const;
     // Simulated time (before start()): an acquisition's time advances by at least one frame
@@ -126,6 +131,7 @@ private:
     std::uint64_t m_nextSeq = 1;
     std::uint64_t m_maxTicket = 0;
     Pose m_pose;
+    std::optional<std::chrono::steady_clock::time_point> m_poseSetAt; // guarded by m_mutex
     std::string m_lastError;
     std::atomic<bool> m_running{false};
     bool m_acqDone = false; // guarded by m_bufferMutex

@@ -211,6 +211,13 @@ void CommandHandler::addMeasurement()
             m_engine.setPose(p);
             return ScpiError{};
         });
+    add("POSE:AGE", [this](Connection &c, const ProgramUnit &u) {
+            if (auto e = protocol::expectCount(u, 0); e.failed())
+                return e;
+            const std::optional<double> age = m_engine.poseAgeS();
+            c.sendLine(age ? formatText("%.3f", *age) : std::string("NAN")); // seconds, to the millisecond
+            return ScpiError{};
+        }, nullptr);
 }
 
 ScpiError CommandHandler::needMotion() const

@@ -9,6 +9,7 @@ if(TARGET radar_workbench_lib)
       tokenprompt_test.cpp
       locale_test.cpp
       mapfeeder_test.cpp
+      poseage_test.cpp
       fastdrive_test.cpp
       mapwindow_test.cpp
       rangecalibration_test.cpp

@@ -35,6 +35,38 @@ TEST(Server, PoseIsStampedOnFrames)
     EXPECT_EQ(cmdCode(c, "POSE 1,2,3,x"), -104);
 }
 
+TEST(Server, PoseAgeTellsARepeatedPoseFromAStoppedOne)
+{
+    TestServer s;
+    auto c = s.connect();
+    EXPECT_EQ(q(c, "POSE:AGE?"), "NAN") << "no pose given yet";
+    cmd(c, "POSE 1,2,0,90");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const double before = std::stod(q(c, "POSE:AGE?"));
+    EXPECT_GE(before, 0.3);
+    EXPECT_LT(before, 30.0);
+    cmd(c, "POSE 1,2,0,90"); // the same pose again: a parked robot's localisation
+    const double after = std::stod(q(c, "POSE:AGE?"));
+    EXPECT_LT(after, before) << "a repeated POSE is a new pose";
+    EXPECT_EQ(cmdCode(c, "POSE:AGE 3"), -113) << "a query only";
+    EXPECT_LT(queryCode(c, "POSE:AGE? 1"), 0);
+}
+
+TEST(Server, PoseAgeIsZeroWhileADriveStampsItsOwnPose)
+{
+    server::ServerOptions o;
+    o.backend = "sim";
+    o.scenePath = std::string(RADAR_SOURCE_DIR) + "/resources/scenes/corridor-drive.json";
+    TestServer s(o);
+    auto c = s.connect();
+    cmd(c, "POSE 1,2,0,90");
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    cmd(c, "SIM:DRIV ON");
+    EXPECT_EQ(q(c, "POSE:AGE?"), "0.000");
+    cmd(c, "SIM:DRIV OFF");
+    EXPECT_GE(std::stod(q(c, "POSE:AGE?")), 0.1) << "back to the pose POSE gave";
+}
+
 TEST(Server, OpcWaitsForMotionAndFramesCarryTheAngles)
 {
     TestServer s;
