@@ -1,5 +1,6 @@
 #include "focusedmapper.h"
 
+#include "shadowrays.h"
 #include "wallbridge.h"
 
 #include <algorithm>
@@ -317,6 +318,7 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
     // box around a wide arc is mostly outside the ring).
     const double ringIn = std::max(0.0, t.rangeM - 2.51 * sr), ringOut = t.rangeM + 2.51 * sr;
     const double ringIn2 = ringIn * ringIn, ringOut2 = ringOut * ringOut;
+    const bool clip = m_params.focusShadowClipDeg > 0 && m_params.focusShadowP < 1.0;
     for (int cy = cy0; cy <= cy1; ++cy)
         for (int cx = cx0; cx <= cx1; ++cx) {
             const double dx = (cx + 0.5) * res - beam.sx, dy = (cy + 0.5) * res - beam.sy;
@@ -331,6 +333,10 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
             const double zr = (d - t.rangeM) / sr, za = outside / sa;
             const double w = std::exp(-0.5 * (zr * zr + za * za));
             if (w < 0.05)
+                continue;
+            // Not behind a wall the map holds (the part of a wide footprint that the line of
+            // sight reaches only through a confident cell).
+            if (clip && m_rays.behind(m_grid, psi, beam.sx + dx, beam.sy + dy, d, m_params.focusShadowMarginM))
                 continue;
             const std::size_t c = m_grid.index(cx, cy);
             L[c] = static_cast<float>(std::min<double>(L[c] + hit * w, m_lMax));
@@ -399,6 +405,11 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
         carveFree(carve);
     m_placed.clear();
     if (m_nu > 0) {
+        // The rays of the footprint clip (place()): out to the widest footprint, its tails included.
+        if (P.focusShadowClipDeg > 0 && P.focusShadowP < 1.0)
+            m_rays.reset(beam.sx, beam.sy, beam.headingRad, m_bearing.spanRad + 3 * P.focusAngularSigmaDeg * std::numbers::pi / 180.0,
+                         P.focusShadowClipDeg * std::numbers::pi / 180.0, P.rangeMinM, logit(P.focusShadowP),
+                         P.focusShadowWidthCells);
         // The strongest targets first; weak ones beyond focusMaxTargets are left unplaced.
         std::vector<const Target *> &order = m_order;
         order.clear();

@@ -12,6 +12,7 @@
 
 #include "echobearing.h"
 #include "mapper.h"
+#include "shadowrays.h"
 
 #include <initializer_list>
 #include <utility>
@@ -54,6 +55,7 @@ private:
 
     const Measurement *m_measurement = nullptr;
     ViewHistory m_history;
+    ShadowRays m_rays; // where the map's confident walls begin along this measurement's rays
     BearingOptions m_bearing;
     std::vector<Target> m_targets;
     std::vector<std::pair<int, int>> m_zones; // bins of echoes the free carve stops at

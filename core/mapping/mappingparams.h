@@ -82,6 +82,8 @@ struct MappingParams {
     double focusShadowP = 0.65;        // no echo is placed behind a cell above this p (1 = off)
     double focusShadowMarginM = 0.3;   // ... nearer than the echo by more than this
     int focusShadowWidthCells = 1;     // ... on the line of sight or this many cells beside it
+    double focusShadowClipDeg = 0.0;   // the part of an echo's footprint behind such a cell is not
+                                       // drawn, found along rays this far apart (0 = off; 1 measured)
     double focusFreeThroughExp = 0.5;  // a miss behind k echoes weighs (10^(focusPassDb/10))^(k exp)
     double focusFreeBeyondScale = 2.5; // behind the last echo, times this (at most a full miss) ...
     double focusFreeBeyondM = 6.0;     // ... up to this far behind it
