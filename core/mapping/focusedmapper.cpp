@@ -60,19 +60,29 @@ CellBox FocusedMapper::coverage(const BeamShape &beam) const
     return beamBox(b, m_params.resolutionM);
 }
 
-double FocusedMapper::novelty(const SensorPose &pose)
+void FocusedMapper::novelty(const SensorPose &pose)
 {
     // A view repeats the last one unless the sensor moved or turned: a turn in place at the
     // module's 250 frames/s would otherwise count the same view hundreds of times.
     if (!m_haveLast) {
         m_haveLast = true;
         m_last = pose;
-        return 1.0;
+        m_nu = m_nuHit = 1.0;
+        return;
     }
-    const double moved = std::hypot(pose.x - m_last.x, pose.y - m_last.y);
+    const double dx = pose.x - m_last.x, dy = pose.y - m_last.y;
+    const double moved = std::hypot(dx, dy);
     const double turned = std::abs(std::remainder(pose.headingDeg - m_last.headingDeg, 360.0));
     m_last = pose;
-    return std::min(1.0, moved / m_params.focusNoveltyM + turned / m_params.focusNoveltyDeg);
+    m_nu = std::min(1.0, moved / m_params.focusNoveltyM + turned / m_params.focusNoveltyDeg);
+    // For an echo's place, a step along the line of sight tells little that the last view did
+    // not: it sees the same bearings, one range bin nearer. At a sweep's extreme, turning slowly
+    // while the drive goes on along the boresight, such views pile up (the corridor's end wall
+    // and box). The step across the boresight counts fully, the step along it focusNoveltyAlong.
+    const double h = pose.headingDeg * std::numbers::pi / 180.0, ux = std::cos(h), uy = std::sin(h);
+    const double across = std::abs(dx * uy - dy * ux), along = std::abs(dx * ux + dy * uy);
+    m_nuHit = std::min(1.0, std::hypot(across, m_params.focusNoveltyAlong * along) / m_params.focusNoveltyM
+                                + turned / m_params.focusNoveltyDeg);
 }
 
 void FocusedMapper::findTargets(const ProfileInterpreter &profile)
@@ -396,7 +406,7 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
 {
     const Measurement &m = *m_measurement;
     const MappingParams &P = m_params;
-    m_nu = novelty(m.pose);
+    novelty(m.pose);
     findTargets(profile);
     BeamShape carve = beam;
     carve.rEnd = carveEnd(beam);
@@ -440,7 +450,7 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
                 && !shadowed(beam, t->rangeM, {0.0})) {
                 BearingFit b = fit;
                 b.bearingRad = b.lowRad = b.highRad = 0;
-                place(beam, *t, b, m_nu * level * P.focusBoresightShare);
+                place(beam, *t, b, m_nuHit * level * P.focusBoresightShare);
                 bridgeAt(beam, t->rangeM, 0.0);
             }
             if (!agreed || shadowed(beam, t->rangeM, {fit.lowRad, fit.bearingRad, fit.highRad}))
@@ -449,7 +459,7 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
             // a point seen from one place is spread thin, a wall seen along its length adds up.
             const double sa = P.focusAngularSigmaDeg * std::numbers::pi / 180.0;
             const double width = fit.highRad - fit.lowRad + 2 * sa;
-            const double w = m_nu * level * std::min(1.0, P.focusSharpDeg * std::numbers::pi / 180.0 / width);
+            const double w = m_nuHit * level * std::min(1.0, P.focusSharpDeg * std::numbers::pi / 180.0 / width);
             place(beam, *t, fit, w);
             bridgeAt(beam, t->rangeM, fit.bearingRad);
             m_placed.push_back({t->rangeM, fit.bearingRad, fit.lowRad, fit.highRad, w, level, fit.agreement, fit.views});

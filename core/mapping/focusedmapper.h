@@ -49,7 +49,7 @@ private:
     void mapWalls(const BeamShape &beam);
     void place(const BeamShape &beam, const Target &t, const BearingFit &fit, double weight);
     void bridgeAt(const BeamShape &beam, double rangeM, double bearingRad);
-    double novelty(const SensorPose &pose);
+    void novelty(const SensorPose &pose); // sets m_nu and m_nuHit
     double carveEnd(const BeamShape &beam) const;
     bool shadowed(const BeamShape &beam, double rangeM, std::initializer_list<double> bearings) const;
 
@@ -69,7 +69,8 @@ private:
     std::vector<float> m_freeFloorWall;                   // ... behind a wall the map holds
     std::vector<float> m_rayD, m_wallD;                   // first confident cell per ray of the carve
     double m_freeStep = 0;
-    double m_nu = 1;
+    double m_nu = 1;    // how new this view is (the misses' weight)
+    double m_nuHit = 1; // ... for the echoes' weight (a step along the boresight counts less)
     bool m_haveLast = false;
     SensorPose m_last;
     float m_lMin, m_lMax;

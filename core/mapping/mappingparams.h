@@ -68,6 +68,8 @@ struct MappingParams {
     double focusStrongDb = 25.0;       // a bin this much above the median ends the free carve
     double focusNoveltyM = 0.02;       // a view counts fully when the sensor moved this far ...
     double focusNoveltyDeg = 2.0;      // ... or turned this much since the last one
+    double focusNoveltyAlong = 1.0;    // an echo's weight counts a step along the boresight this
+                                       // much of one across it (1 = the same; 0.1 measured)
     double focusClampMin = 0.12;       // log-odds bounds (as probabilities)
     double focusClampMax = 0.97;
     double focusBoresightShare = 1.0;  // an echo also counts this much where the boresight meets it

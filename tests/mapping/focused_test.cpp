@@ -276,7 +276,8 @@ TEST(FocusedMapper, NamedAndParsedLikeTheOthers)
     EXPECT_NE(error.find("focusResidualDb"), std::string::npos) << error;
     EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusHistory", 16}}, p, error)) << error;
     EXPECT_EQ(p.focusHistory, 16);
-    for (const char *key : {"focusBridgeM", "focusBridgeDeg", "focusBridgeFreeP", "focusRangeRefM", "focusFreeRayDeg", "focusMissRangeM"}) {
+    for (const char *key : {"focusBridgeM", "focusBridgeDeg", "focusBridgeFreeP", "focusRangeRefM", "focusFreeRayDeg", "focusMissRangeM",
+                            "focusNoveltyAlong"}) {
         EXPECT_FALSE(paramsFromJson(nlohmann::json{{key, -1.0}}, p, error)) << key;
         EXPECT_NE(error.find(key), std::string::npos) << error;
     }
@@ -367,6 +368,33 @@ TEST(FocusedMapper, MissesBehindTheLastEchoClearAFalseEchoButFreeNothing)
     }
     EXPECT_LT(ghost[0], 0.65);
     EXPECT_GT(ghost[1], 0.65);
+}
+
+TEST(FocusedMapper, AStepAlongTheBoresightAddsLessToAnEchoThanAStepAcrossIt)
+{
+    // A wall at x = 4 m. Driving 1.2 m straight at it, 1 cm a frame (half a view's novelty,
+    // focusNoveltyM 2 cm), every view sees it on the same bearing: with focusNoveltyAlong 0 the
+    // echoes after the first view weigh nothing (the wall holds what the first view alone
+    // gave it, not occupied); with 1 (as the misses) it is mapped. Driving 1.2 m across the
+    // beam, 1 cm a frame, counts fully either way.
+    const GroundTruth truth = {wall(4.0, -4.0, 4.0, 4.0)};
+    float along[2] = {0, 0}, across = 0, first = 0;
+    for (int k = 0; k < 4; ++k) {
+        IdealProfiler prof(truth, {});
+        MappingParams params;
+        params.focusNoveltyAlong = k == 1 ? 1.0 : 0.0;
+        auto mapper = makeMapper(Algorithm::Focused, params);
+        const std::vector<SensorPose> drive = k == 2 ? straightDrive(1.0, -0.6, 1.0, 0.6, 0.0, 121)
+                                                     : straightDrive(0, 0, 1.2, 0, 0.0, k == 3 ? 1 : 121);
+        mapDrive(*mapper, prof, drive);
+        const float p = maxOccupancy(mapper->snapshot(), 3.9, 4.1, -0.1, 0.1);
+        (k < 2 ? along[k] : (k == 2 ? across : first)) = p;
+    }
+    EXPECT_GT(first, 0.5f);
+    EXPECT_NEAR(along[0], first, 1e-6);
+    EXPECT_LT(along[0], 0.65f);
+    EXPECT_GT(along[1], 0.65f);
+    EXPECT_GT(across, 0.65f);
 }
 
 TEST(FocusedMapper, FarEchoesWeighLessByOneOverRange)
