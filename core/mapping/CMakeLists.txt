@@ -22,6 +22,7 @@ add_library(radar_mapping STATIC
   profileinterpreter.cpp
   qualityimage.cpp
   radarmapper.cpp
+  squarewall.cpp
   tilelog.cpp
   wallbridge.cpp
 )

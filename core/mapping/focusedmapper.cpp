@@ -1,5 +1,7 @@
 #include "focusedmapper.h"
 
+#include "missarc.h"
+#include "squarewall.h"
 #include "wallbridge.h"
 
 #include <algorithm>
@@ -241,6 +243,17 @@ void FocusedMapper::carveFree(const BeamShape &beam)
     // A profile without any echo shows free space only near the sensor (focusMissRangeM): its
     // beam may run along a wall at a grazing angle, through it beyond a few metres.
     const float blindD = m_zones.empty() ? static_cast<float>(m_params.focusMissRangeM) : 1e30f;
+    // The sector of the direction from a cell to the sensor: the boresight's opposite plus the
+    // cell's offset in the beam (atan(t) ~ t within 0.3 deg at the 13 deg half width), in
+    // sectors counted from a whole number of turns below, so that the conversion truncates a
+    // positive number; the table wraps it to its bit.
+    const bool arc = m_params.focusMissArcDeg > 0;
+    const double back = (b.headingRad + std::numbers::pi) / (2 * std::numbers::pi);
+    const float arcBase = static_cast<float>((back - std::floor(back)) * kMissSectors + kMissSectors);
+    const float arcScale = static_cast<float>(kMissSectors / (2 * std::numbers::pi));
+    std::uint16_t sectorBits[3 * kMissSectors];
+    for (int k = 0; k < 3 * kMissSectors; ++k)
+        sectorBits[k] = arc ? missSectorBit(k % kMissSectors) : 0;
     forEachBeamRow(m_grid, b, [&](std::size_t first, int count, float dx0, float dy) {
         for (int k = 0; k < count; ++k) {
             const float dx = dx0 + static_cast<float>(k) * res;
@@ -270,6 +283,10 @@ void FocusedMapper::carveFree(const BeamShape &beam)
             // crossed a wall there saw through it).
             if (floor == m_lMin && d <= blindD && d <= nearestWall)
                 seen[c] |= kSeenFree;
+            // Where the miss came from, for the cell's first echo (firstEchoDiscount); kept for
+            // the cells at the floor too (a cell missed head-on after the grazing misses that
+            // took it there keeps its protection).
+            seen[c] |= sectorBits[static_cast<int>(arcBase + cross / along * arcScale)];
             if (!(L[c] > floor))
                 continue;
             // Only the bound: the misses still clear a false echo placed there at full weight
@@ -283,6 +300,39 @@ void FocusedMapper::carveFree(const BeamShape &beam)
             L[c] = std::max(L[c] - w, floor);
         }
     });
+}
+
+void FocusedMapper::placeStartSpan(const BeamShape &beam, const Target &t, const BearingFit &fit, double level)
+{
+    // Before the views can tell (fewer than focusMinViews had the echo, every bearing across
+    // the beam as good: the drive's first views): the wall the boresight meets square on
+    // answers across the strip of the beam where its range stays within a bin of the echo's.
+    const MappingParams &P = m_params;
+    const double h = m_bearing.halfWidthRad;
+    if (!(P.focusStartSpanShare > 0) || fit.views >= P.focusMinViews || fit.lowRad > -h || fit.highRad < h)
+        return;
+    SquareWall s;
+    s.rangeM = t.rangeM;
+    s.halfSpanRad = squareWallHalfSpan(t.rangeM, m_measurement->binM, h);
+    s.logOdds = P.focusHitLogOdds * m_nu * level * P.focusStartSpanShare;
+    s.sigmaRangeM = 0.75 * P.resolutionM;
+    s.sigmaAngleRad = P.focusAngularSigmaDeg * std::numbers::pi / 180.0;
+    s.maxLogOdds = m_lMax;
+    if (s.halfSpanRad > 0 && !shadowed(beam, t.rangeM, {-s.halfSpanRad, 0.0, s.halfSpanRad}))
+        placeSquareWall(m_grid, beam, s);
+}
+
+float FocusedMapper::firstEchoDiscount(float l, std::uint16_t bits, double towardsCellRad) const
+{
+    // The misses that carved a cell before its first echo weigh now by the angle between this
+    // echo's direction and the nearest of theirs, as later misses weigh by the cell's normal.
+    if (!(m_params.focusMissArcDeg > 0))
+        return l;
+    const double deg = missSectorDistanceDeg(bits, towardsCellRad + std::numbers::pi);
+    if (deg <= 0)
+        return l;
+    const double phi = deg / m_params.focusMissArcDeg;
+    return static_cast<float>(l * std::exp(-std::numbers::ln2 * phi * phi));
 }
 
 void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingFit &fit, double weight)
@@ -333,6 +383,8 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
             if (w < 0.05)
                 continue;
             const std::size_t c = m_grid.index(cx, cy);
+            if (nx[c] == 0.0f && ny[c] == 0.0f && L[c] < 0.0f)
+                L[c] = firstEchoDiscount(L[c], seen[c], beam.headingRad + psi);
             L[c] = static_cast<float>(std::min<double>(L[c] + hit * w, m_lMax));
             nx[c] -= static_cast<float>(w * dx / d);
             ny[c] -= static_cast<float>(w * dy / d);
@@ -432,6 +484,7 @@ void FocusedMapper::update(const ProfileInterpreter &profile, const BeamShape &b
                 place(beam, *t, b, m_nu * level * P.focusBoresightShare);
                 bridgeAt(beam, t->rangeM, 0.0);
             }
+            placeStartSpan(beam, *t, fit, level);
             if (!agreed || shadowed(beam, t->rangeM, {fit.lowRad, fit.bearingRad, fit.highRad}))
                 continue;
             // An echo the views cannot pin down shares its weight over the bearings they allow:

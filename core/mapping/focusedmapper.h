@@ -8,7 +8,10 @@
 // map shows as free only what a miss could have seen (near the sensor when the profile has no
 // echo at all, nearer than the walls the map holds in the beam); elsewhere the misses clear
 // false echoes but show at most "unknown". Cells keep log-odds, the accumulated normal, whether
-// they were seen and whether such a miss saw them free.
+// they were seen, whether such a miss saw them free and the sectors their misses came from (a
+// cell's first echo keeps only the misses that could have seen it, missarc.h). Before the views
+// can tell a bearing (a drive's first views), a wall square to the boresight is placed across
+// its strip of the beam (squarewall.h).
 
 #include "echobearing.h"
 #include "mapper.h"
@@ -49,6 +52,8 @@ private:
     void place(const BeamShape &beam, const Target &t, const BearingFit &fit, double weight);
     void bridgeAt(const BeamShape &beam, double rangeM, double bearingRad);
     double novelty(const SensorPose &pose);
+    void placeStartSpan(const BeamShape &beam, const Target &t, const BearingFit &fit, double level);
+    float firstEchoDiscount(float l, std::uint16_t bits, double towardsCellRad) const;
     double carveEnd(const BeamShape &beam) const;
     bool shadowed(const BeamShape &beam, double rangeM, std::initializer_list<double> bearings) const;
 

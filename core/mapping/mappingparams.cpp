@@ -86,6 +86,8 @@ const std::vector<Field> &fields()
         {"focusFreeBeyondScale", &MappingParams::focusFreeBeyondScale},
         {"focusFreeBeyondM", &MappingParams::focusFreeBeyondM},
         {"focusMissRangeM", &MappingParams::focusMissRangeM},
+        {"focusMissArcDeg", &MappingParams::focusMissArcDeg},
+        {"focusStartSpanShare", &MappingParams::focusStartSpanShare},
     };
     return table;
 }
@@ -196,6 +198,8 @@ std::string validate(const MappingParams &p)
         range("focusFreeBeyondScale", p.focusFreeBeyondScale, 0.0, 1000.0, "0 (off) to 1000"),
         range("focusFreeBeyondM", p.focusFreeBeyondM, 0.0, 25.0, "0 to 25 m"),
         range("focusMissRangeM", p.focusMissRangeM, 0.0, 100.0, "0 to 100 m"),
+        range("focusMissArcDeg", p.focusMissArcDeg, 0.0, 180.0, "0 (off) to 180 deg"),
+        range("focusStartSpanShare", p.focusStartSpanShare, 0.0, 10.0, "0 (off) to 10"),
     };
     for (const std::string &c : checks)
         if (!c.empty())

@@ -87,6 +87,10 @@ struct MappingParams {
     double focusFreeBeyondM = 6.0;     // ... up to this far behind it
     double focusMissRangeM = 2.0;      // the misses of a profile without any echo show as free only
                                        // this close (a wall along the beam answers nothing)
+    double focusMissArcDeg = 30.0;     // a cell's first echo keeps the misses before it by the angle
+                                       // to their nearest direction: half at this (0 = all kept)
+    double focusStartSpanShare = 1.0;  // before focusMinViews views had an echo, the wall square to the
+                                       // boresight counts this much across its strip of the beam (0 = off)
 
     int directionBins() const;      // ceil(360 / directionBinDeg)
     double stepM() const { return interpolationStepM > 0 ? interpolationStepM : resolutionM / 2; }

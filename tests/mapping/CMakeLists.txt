@@ -13,6 +13,7 @@ radar_add_test_suite(mapping_tests
     framemeasurer_test.cpp
     readers_test.cpp
     wallbridge_test.cpp
+    focusedrecall_test.cpp
     qualityimage_test.cpp
   LIBS radar_mapinputs radar_mapping radar_sim radar_recording ZLIB::ZLIB Threads::Threads)
 if(TARGET radar-map)

@@ -1,0 +1,187 @@
+// The focused algorithm's two recall rules against hand-computed cases: the misses a cell had
+// before its first echo (missarc.h: the arc of their directions; the first echo keeps them by
+// the angle to it) and the wall square to the boresight across its strip of the beam before
+// the views can tell a bearing (squarewall.h: the drive's first views).
+
+#include "focusedmapper.h"
+#include "mapgrid.h"
+#include "mappingparams.h"
+#include "missarc.h"
+#include "squarewall.h"
+#include "synthetic.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+using namespace radar::mapping;
+using namespace radar::mapping::test;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180.0;
+} // namespace
+
+TEST(MissArc, SectorsOfThirtyDegreesAndTheDistanceToTheNearest)
+{
+    EXPECT_EQ(missSector(0.0), 0);
+    EXPECT_EQ(missSector(29.9 * kDeg), 0);
+    EXPECT_EQ(missSector(30.1 * kDeg), 1);
+    EXPECT_EQ(missSector(-std::numbers::pi / 2), 9);         // -90 deg = 270 deg
+    EXPECT_EQ(missSector(2 * std::numbers::pi + 0.01), 0);   // wraps
+    EXPECT_EQ(missSector(-0.001), 11);
+    std::uint16_t b = 3; // both seen flags, no miss recorded
+    EXPECT_EQ(missSectorDistanceDeg(b, 1.0), -1);
+    b |= missSectorBit(missSector(185 * kDeg)); // [180, 210)
+    EXPECT_EQ(b & 3, 3);
+    EXPECT_EQ(b & ~kMissSectorMask & ~3, 0); // nothing outside its bits
+    EXPECT_EQ(missSectorDistanceDeg(b, 200 * kDeg), 0);
+    EXPECT_NEAR(missSectorDistanceDeg(b, 270 * kDeg), 60, 1e-9);  // from the edge at 210
+    EXPECT_NEAR(missSectorDistanceDeg(b, 100 * kDeg), 80, 1e-9);  // from the edge at 180
+    b |= missSectorBit(missSector(350 * kDeg)); // [330, 360)
+    EXPECT_NEAR(missSectorDistanceDeg(b, 270 * kDeg), 60, 1e-9);  // both 60 away
+    EXPECT_NEAR(missSectorDistanceDeg(b, 10 * kDeg), 10, 1e-9);   // across 0 deg
+    EXPECT_NEAR(missSectorDistanceDeg(b, -30.5 * kDeg), 0.5, 1e-9); // 329.5 deg: 0.5 before 330
+}
+
+TEST(SquareWall, SpanIsWhereTheWallsRangeStaysWithinABin)
+{
+    // acos(r / (r + bin)): 7.5 m with 0.19 m bins 12.76 deg; 20 m 7.87 deg; 1.5 m would be
+    // 27.4 deg, held to the 13 deg half width.
+    EXPECT_NEAR(squareWallHalfSpan(7.5, 0.19, 13 * kDeg) / kDeg, 12.76, 0.01);
+    EXPECT_NEAR(squareWallHalfSpan(20.0, 0.19, 13 * kDeg) / kDeg, 7.87, 0.01);
+    EXPECT_DOUBLE_EQ(squareWallHalfSpan(1.5, 0.19, 13 * kDeg), 13 * kDeg);
+    EXPECT_EQ(squareWallHalfSpan(0.0, 0.19, 13 * kDeg), 0.0);
+}
+
+TEST(SquareWall, PlacesTheLinePerpendicularToTheBoresightAcrossTheSpan)
+{
+    // Sensor at the origin looking +y, wall at 5 m, span 10 deg (0.88 m either side), 1.0 at
+    // the line. Cell rows centred 4.975 and 5.025 m are 0.025 m = 0.667 sigma (0.0375 m) off
+    // it: exp(-0.222) = 0.801 of the evidence, wherever the span holds them; 4.925 m is 2
+    // sigma off (0.135); 5.125 m is 4 sigma off (skipped). Beyond the span's end the angle
+    // falls off by 1 deg sigma: x = 1.225 m is atan(1.225 / 4.975) = 13.8 deg, far outside.
+    MapGrid g(0.05, 64, MapGrid::Occupancy | MapGrid::Normals | MapGrid::Scanned, 0.0f);
+    g.ensure({-64, 0, 63, 127});
+    BeamShape beam;
+    beam.headingRad = std::numbers::pi / 2;
+    beam.halfWidthRad = 13 * kDeg;
+    SquareWall w;
+    w.rangeM = 5.0;
+    w.halfSpanRad = 10 * kDeg;
+    w.logOdds = 1.0;
+    EXPECT_GT(placeSquareWall(g, beam, w), 0);
+    auto at = [&](double x, double y) { return g.index(g.worldCell(x), g.worldCell(y)); };
+    for (double x : {-0.825, -0.425, 0.025, 0.425, 0.825}) {
+        EXPECT_NEAR(g.occupancy()[at(x, 4.975)], 0.801, 0.001) << x;
+        EXPECT_NEAR(g.occupancy()[at(x, 5.025)], 0.801, 0.001) << x;
+        EXPECT_NEAR(g.occupancy()[at(x, 4.925)], 0.135, 0.001) << x;
+        EXPECT_EQ(g.occupancy()[at(x, 5.125)], 0.0f) << x;
+        // The line's normal, towards the sensor, weighted like the evidence.
+        EXPECT_NEAR(g.normalY()[at(x, 4.975)], -0.801, 0.001) << x;
+        EXPECT_NEAR(g.normalX()[at(x, 4.975)], 0.0, 1e-6) << x;
+        EXPECT_EQ(g.scanned()[at(x, 4.975)], 1) << x;
+    }
+    EXPECT_EQ(g.occupancy()[at(1.225, 4.975)], 0.0f);
+    EXPECT_EQ(g.occupancy()[at(-1.225, 4.975)], 0.0f);
+    // Clamped at the bound.
+    w.logOdds = 10.0;
+    placeSquareWall(g, beam, w);
+    EXPECT_FLOAT_EQ(g.occupancy()[at(0.025, 4.975)], w.maxLogOdds);
+}
+
+namespace {
+
+// A drive along a wall 6 m away that starts at x = 0, its sensor looking at the wall: the
+// wall at x < -0.4 m is only ever in the first views' beams, through their left flank.
+MapSnapshot startOfADrive(const MappingParams &params)
+{
+    const GroundTruth truth = {wall(-10.0, 6.0, 10.0, 6.0)};
+    IdealProfiler prof(truth, {});
+    auto mapper = makeMapper(Algorithm::Focused, params);
+    mapDrive(*mapper, prof, straightDrive(0, 0, 2.0, 0, 90.0, 1001)); // 2 mm a frame
+    return mapper->snapshot();
+}
+
+} // namespace
+
+TEST(FocusedMapper, TheDrivesFirstViewsPlaceTheWallAcrossTheBeam)
+{
+    // At 6 m with 0.2013 m bins the strip is acos(6 / 6.2013) = 14.6 deg, held to the half
+    // width of 13 deg: the first view's beam meets the wall from x = -1.385 m to 1.385 m.
+    // Until four views have had the echo (the history keeps one per 2 cm: 8 cm of the drive)
+    // the wall is placed across it; after that only where the fit or the boresight puts it.
+    const MapSnapshot with = startOfADrive(MappingParams{});
+    for (double x : {-1.2, -0.9, -0.6})
+        EXPECT_GT(occupancyAt(with, x, 6.0), 0.65) << x;
+    EXPECT_LT(occupancyAt(with, -1.7, 6.0), 0.65); // beyond the strip
+    MappingParams off;
+    off.focusStartSpanShare = 0;
+    const MapSnapshot without = startOfADrive(off);
+    for (double x : {-1.2, -0.9, -0.6})
+        EXPECT_LT(occupancyAt(without, x, 6.0), 0.65) << x;
+    // Where the boresight passed, both have the wall.
+    EXPECT_GT(occupancyAt(with, 1.0, 6.0), 0.65);
+    EXPECT_GT(occupancyAt(without, 1.0, 6.0), 0.65);
+}
+
+namespace {
+
+// Cell (0.025, 5.025) after misses from `missFrom` (a view looking at it from that side, the
+// scene then holding only a wall 4 m behind it), then 4 cm of a drive that sees a wall there
+// head-on from the south (5 m away). Returns its p.
+double afterMissesThenEcho(const MappingParams &params, bool missFromWest)
+{
+    auto mapper = makeMapper(Algorithm::Focused, params);
+    // The misses: 1 m of a drive looking along y = 5 from the west (heading 0), or at it from
+    // the south (heading 90, as the echo will), with nothing in front of the far wall.
+    {
+        const GroundTruth empty = {missFromWest ? wall(4.0, 0.0, 4.0, 10.0) : wall(-5.0, 9.0, 5.0, 9.0)};
+        IdealProfiler prof(empty, {});
+        mapDrive(*mapper, prof,
+                 missFromWest ? straightDrive(-5.0, 4.5, -5.0, 5.5, 0.0, 501) : straightDrive(-0.5, -0.5, 0.5, -0.5, 90.0, 501));
+    }
+    const GroundTruth truth = {wall(-3.0, 5.0, 3.0, 5.0)};
+    IdealProfiler prof(truth, {});
+    mapDrive(*mapper, prof, straightDrive(0.0, 0.0, 0.04, 0.0, 90.0, 21));
+    return occupancyAt(mapper->snapshot(), 0.025, 5.025);
+}
+
+} // namespace
+
+TEST(FocusedMapper, MissesBeforeTheFirstEchoKeepOnlyWhatCouldHaveSeenIt)
+{
+    // Misses from the west (the cell's direction to those sensors 174-186 deg: the sectors
+    // [150, 180) and [180, 210)) take the cell to the free bound (p 0.12); its first echo
+    // comes from the south (270 deg), 60 deg from the nearest sector's edge, so they keep
+    // exp(-ln 2 (60 / 30)^2) = 0.0625 of their weight and 4 cm of the drive along the wall
+    // (21 frames, two views' worth) make it
+    // occupied (p 0.79). Without the rule the same frames leave it at 0.36; misses from the
+    // south, where the echo comes from, are kept either way (0.31).
+    MappingParams params;
+    const double west = afterMissesThenEcho(params, true);
+    EXPECT_GT(west, 0.65);
+    const double south = afterMissesThenEcho(params, false);
+    EXPECT_LT(south, 0.65);
+    params.focusMissArcDeg = 0;
+    EXPECT_LT(afterMissesThenEcho(params, true), 0.65);
+    EXPECT_NEAR(afterMissesThenEcho(params, false), south, 1e-6);
+}
+
+TEST(FocusedMapper, RecallRuleParametersAreValidated)
+{
+    MappingParams p;
+    std::string error;
+    for (auto [key, bad] : {std::pair{"focusMissArcDeg", -1.0}, std::pair{"focusMissArcDeg", 181.0},
+                            std::pair{"focusStartSpanShare", -0.5}, std::pair{"focusStartSpanShare", 11.0}}) {
+        EXPECT_FALSE(paramsFromJson(nlohmann::json{{key, bad}}, p, error)) << key << " " << bad;
+        EXPECT_NE(error.find(key), std::string::npos) << error;
+    }
+    EXPECT_DOUBLE_EQ(p.focusMissArcDeg, 30.0); // unchanged by the refused values
+    EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusMissArcDeg", 0.0}, {"focusStartSpanShare", 0.0}}, p, error)) << error;
+    EXPECT_EQ(p.focusMissArcDeg, 0.0);
+    EXPECT_EQ(p.focusStartSpanShare, 0.0);
+    EXPECT_EQ(paramsToJson(MappingParams{})["focusMissArcDeg"], 30.0);
+}
