@@ -23,6 +23,7 @@ add_library(radar_mapping STATIC
   qualityimage.cpp
   radarmapper.cpp
   shadowrays.cpp
+  squarewall.cpp
   tilelog.cpp
   wallbridge.cpp
 )

@@ -14,6 +14,7 @@ radar_add_test_suite(mapping_tests
     readers_test.cpp
     wallbridge_test.cpp
     shadowrays_test.cpp
+    focusedrecall_test.cpp
     qualityimage_test.cpp
   LIBS radar_mapinputs radar_mapping radar_sim radar_recording ZLIB::ZLIB Threads::Threads)
 if(TARGET radar-map)
