@@ -80,11 +80,14 @@ void FocusedMapper::novelty(const SensorPose &pose)
     // For an echo's place, a step along the line of sight tells little that the last view did
     // not: it sees the same bearings, one range bin nearer. At a sweep's extreme, turning slowly
     // while the drive goes on along the boresight, such views pile up (the corridor's end wall
-    // and box). The step across the boresight counts fully, the step along it focusNoveltyAlong.
+    // and box). The step across the boresight counts fully, the step along it focusNoveltyAlong,
+    // if the step runs within focusNoveltyAlongDeg of the boresight's line: a view at 40-50 deg
+    // to the drive (pillar-room's sweep) sees its targets move across the beam and is new.
     const double h = pose.headingDeg * std::numbers::pi / 180.0, ux = std::cos(h), uy = std::sin(h);
     const double across = std::abs(dx * uy - dy * ux), along = std::abs(dx * ux + dy * uy);
-    m_nuHit = std::min(1.0, std::hypot(across, m_params.focusNoveltyAlong * along) / m_params.focusNoveltyM
-                                + turned / m_params.focusNoveltyDeg);
+    const bool towards = along >= moved * std::cos(m_params.focusNoveltyAlongDeg * std::numbers::pi / 180.0) - 1e-12;
+    const double a = towards ? m_params.focusNoveltyAlong : 1.0;
+    m_nuHit = std::min(1.0, std::hypot(across, a * along) / m_params.focusNoveltyM + turned / m_params.focusNoveltyDeg);
 }
 
 void FocusedMapper::findTargets(const ProfileInterpreter &profile)
@@ -396,7 +399,8 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
                 continue;
             // Not behind a wall the map holds (the part of a wide footprint that the line of
             // sight reaches only through a confident cell).
-            if (clip && m_rays.behind(m_grid, psi, beam.sx + dx, beam.sy + dy, d, m_params.focusShadowMarginM))
+            if (clip && m_rays.behind(m_grid, psi, beam.sx + dx, beam.sy + dy, d, m_params.focusShadowMarginM,
+                                      m_params.focusShadowClipDepthM))
                 continue;
             const std::size_t c = m_grid.index(cx, cy);
             if (nx[c] == 0.0f && ny[c] == 0.0f && L[c] < 0.0f)

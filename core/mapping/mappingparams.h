@@ -68,8 +68,9 @@ struct MappingParams {
     double focusStrongDb = 25.0;       // a bin this much above the median ends the free carve
     double focusNoveltyM = 0.02;       // a view counts fully when the sensor moved this far ...
     double focusNoveltyDeg = 2.0;      // ... or turned this much since the last one
-    double focusNoveltyAlong = 1.0;    // an echo's weight counts a step along the boresight this
-                                       // much of one across it (1 = the same; 0.1 measured)
+    double focusNoveltyAlong = 0.2;    // an echo's weight counts a step along the boresight this
+                                       // much of one across it (1 = the same) ...
+    double focusNoveltyAlongDeg = 30.0;// ... if the step is within this of the boresight's line (90 = any)
     double focusClampMin = 0.12;       // log-odds bounds (as probabilities)
     double focusClampMax = 0.97;
     double focusBoresightShare = 1.0;  // an echo also counts this much where the boresight meets it
@@ -84,8 +85,9 @@ struct MappingParams {
     double focusShadowP = 0.65;        // no echo is placed behind a cell above this p (1 = off)
     double focusShadowMarginM = 0.3;   // ... nearer than the echo by more than this
     int focusShadowWidthCells = 1;     // ... on the line of sight or this many cells beside it
-    double focusShadowClipDeg = 0.0;   // the part of an echo's footprint behind such a cell is not
-                                       // drawn, found along rays this far apart (0 = off; 1 measured)
+    double focusShadowClipDeg = 1.0;   // the part of an echo's footprint behind such a cell is not
+                                       // drawn, found along rays this far apart (0 = off) ...
+    double focusShadowClipDepthM = 2.5;// ... up to this far behind the wall's line (0 = any depth)
     double focusFreeThroughExp = 0.5;  // a miss behind k echoes weighs (10^(focusPassDb/10))^(k exp)
     double focusFreeBeyondScale = 2.5; // behind the last echo, times this (at most a full miss) ...
     double focusFreeBeyondM = 6.0;     // ... up to this far behind it

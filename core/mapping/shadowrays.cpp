@@ -62,15 +62,16 @@ const ShadowRays::Ray &ShadowRays::walk(const MapGrid &grid, int k, double upToM
     return ray;
 }
 
-bool ShadowRays::behind(const MapGrid &grid, double psi, double x, double y, double d, double marginM)
+bool ShadowRays::behind(const MapGrid &grid, double psi, double x, double y, double d, double marginM, double depthM)
 {
     const int k = std::clamp(static_cast<int>(std::lround(psi / m_step)), -m_half, m_half) + m_half;
     const Ray &ray = walk(grid, k, d - marginM);
     if (!(d > ray.block + marginM))
         return false;
     if (ray.nx == 0.0f && ray.ny == 0.0f)
-        return true;
-    return (x - ray.x) * ray.nx + (y - ray.y) * ray.ny < -marginM;
+        return !(depthM > 0) || d - ray.block <= depthM;
+    const double behindM = -((x - ray.x) * ray.nx + (y - ray.y) * ray.ny);
+    return behindM > marginM && (!(depthM > 0) || behindM <= depthM);
 }
 
 } // namespace radar::mapping

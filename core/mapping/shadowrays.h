@@ -25,7 +25,10 @@ public:
     // normal (a ray that runs along a wall at a grazing angle, within a cell of it, and ends
     // in front of it, as at a corner, did not pass through it). A cell without a normal
     // blocks by distance alone. The ray is walked on demand up to `d - marginM`.
-    bool behind(const MapGrid &grid, double psi, double x, double y, double d, double marginM);
+    // With `depthM` > 0, only points at most that far behind (behind the wall's line, or for a
+    // cell without a normal farther along the ray) are: a surface well behind a brick wall
+    // still answers through it, a footprint's spill lies just behind the wall.
+    bool behind(const MapGrid &grid, double psi, double x, double y, double d, double marginM, double depthM = 0);
 
 private:
     double m_sx = 0, m_sy = 0, m_heading = 0, m_step = 1, m_start = 0;

@@ -277,7 +277,7 @@ TEST(FocusedMapper, NamedAndParsedLikeTheOthers)
     EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusHistory", 16}}, p, error)) << error;
     EXPECT_EQ(p.focusHistory, 16);
     for (const char *key : {"focusBridgeM", "focusBridgeDeg", "focusBridgeFreeP", "focusRangeRefM", "focusFreeRayDeg", "focusMissRangeM",
-                            "focusNoveltyAlong"}) {
+                            "focusNoveltyAlong", "focusNoveltyAlongDeg"}) {
         EXPECT_FALSE(paramsFromJson(nlohmann::json{{key, -1.0}}, p, error)) << key;
         EXPECT_NE(error.find(key), std::string::npos) << error;
     }
@@ -383,6 +383,7 @@ TEST(FocusedMapper, AStepAlongTheBoresightAddsLessToAnEchoThanAStepAcrossIt)
         IdealProfiler prof(truth, {});
         MappingParams params;
         params.focusNoveltyAlong = k == 1 ? 1.0 : 0.0;
+        params.focusStartSpanShare = 0; // the first view's square wall would map it at once
         auto mapper = makeMapper(Algorithm::Focused, params);
         const std::vector<SensorPose> drive = k == 2 ? straightDrive(1.0, -0.6, 1.0, 0.6, 0.0, 121)
                                                      : straightDrive(0, 0, 1.2, 0, 0.0, k == 3 ? 1 : 121);
@@ -395,6 +396,35 @@ TEST(FocusedMapper, AStepAlongTheBoresightAddsLessToAnEchoThanAStepAcrossIt)
     EXPECT_LT(along[0], 0.65f);
     EXPECT_GT(along[1], 0.65f);
     EXPECT_GT(across, 0.65f);
+}
+
+TEST(FocusedMapper, TheAlongDiscountHoldsOnlyForStepsNearTheBoresightsLine)
+{
+    // The boresight along +x at the wall x = 4 m; 0.3 m drives of 1 cm a frame (half a view's
+    // novelty) at 45 and at 20 deg to it, with focusNoveltyAlong 0 against 1 (the discount off).
+    // At 45 deg with focusNoveltyAlongDeg 30 the step is outside the gate and counts fully: the
+    // map is the same cell for cell. With the gate at 90 deg (every step) only the step's part
+    // across the boresight counts (sin 45 deg), and at 20 deg the 30 deg gate holds (sin 20
+    // deg): the wall gathers less.
+    const GroundTruth truth = {wall(4.0, -4.0, 4.0, 4.0)};
+    const auto wallSum = [&](double driveDeg, double along, double gateDeg) {
+        IdealProfiler prof(truth, {});
+        MappingParams params;
+        params.focusNoveltyAlong = along;
+        params.focusNoveltyAlongDeg = gateDeg;
+        auto mapper = makeMapper(Algorithm::Focused, params);
+        const double a = driveDeg * std::numbers::pi / 180.0;
+        mapDrive(*mapper, prof, straightDrive(0, 0, 0.3 * std::cos(a), 0.3 * std::sin(a), 0.0, 31));
+        const MapSnapshot s = mapper->snapshot();
+        double sum = 0;
+        for (double y = -1.5; y <= 1.5; y += 0.05)
+            for (double x = 3.8; x <= 4.2; x += 0.05)
+                sum += occupancyAt(s, x, y);
+        return sum;
+    };
+    EXPECT_DOUBLE_EQ(wallSum(45, 0.0, 30), wallSum(45, 1.0, 30));
+    EXPECT_LT(wallSum(45, 0.0, 90), wallSum(45, 1.0, 90) - 0.5);
+    EXPECT_LT(wallSum(20, 0.0, 30), wallSum(20, 1.0, 30) - 0.5);
 }
 
 TEST(FocusedMapper, FarEchoesWeighLessByOneOverRange)

@@ -1,8 +1,8 @@
 // The focused algorithm's footprint clip (shadowrays.h) against hand-built grids: a point
 // behind a confident wall is behind it, one in front of it or within the margin is not, a ray
 // past the wall's end is open, and a ray that runs along a wall within a cell of it and ends
-// in front of it (at a corner) is not blocked when the wall has a normal; the parameter that
-// turns the clip on is validated.
+// in front of it (at a corner) is not blocked when the wall has a normal, a point farther
+// behind the wall than the clip's depth is not behind it; the clip's parameters are validated.
 
 #include "mapgrid.h"
 #include "mappingparams.h"
@@ -86,17 +86,46 @@ TEST(ShadowRays, ARayAlongAWallThatEndsInFrontOfItIsNotBlocked)
     }
 }
 
-TEST(ShadowRays, TheClipKeyIsReadAndValidated)
+TEST(ShadowRays, OnlyPointsWithinTheDepthBehindTheWallAreBehindIt)
+{
+    // The wall of the first test (row y = 2.0-2.05 m, centre 2.025 m, normal -y). On the
+    // boresight a point at 3 m lies 0.975 m behind the wall's line, one at 5 m 2.975 m: with a
+    // depth of 2.5 m only the first is behind (a surface that far behind a brick wall answers
+    // through it); with depth 0 both are. Without a normal the distance along the ray from
+    // where the wall was met (2.0 or 2.05 m) decides: 4.4 m is within 2.5 m of it, 4.6 m not.
+    for (const bool normals : {true, false}) {
+        MapGrid g = rayGrid();
+        wallCells(g, -20, 19, 40, 40, 0.0f, normals ? -1.0f : 0.0f);
+        ShadowRays rays;
+        rays.reset(0, 0, 90 * kDeg, 0.6, 1 * kDeg, 0.8, kLimit, 1);
+        const auto at = [&](double d, double depth) { return rays.behind(g, 0.0, 0.0, d, d, 0.3, depth); };
+        if (normals) {
+            EXPECT_TRUE(at(3.0, 2.5));
+            EXPECT_FALSE(at(5.0, 2.5));
+            EXPECT_TRUE(at(5.0, 0.0));
+        } else {
+            EXPECT_TRUE(at(4.4, 2.5));
+            EXPECT_FALSE(at(4.6, 2.5));
+            EXPECT_TRUE(at(4.6, 0.0));
+        }
+    }
+}
+
+TEST(ShadowRays, TheClipKeysAreReadAndValidated)
 {
     MappingParams p;
     std::string error;
-    EXPECT_EQ(p.focusShadowClipDeg, 0.0); // off by default (docs/mapping.md: l-hall's recall)
-    EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusShadowClipDeg", 1.0}}, p, error)) << error;
-    EXPECT_EQ(p.focusShadowClipDeg, 1.0);
-    for (double bad : {-1.0, 11.0}) {
-        MappingParams q;
-        EXPECT_FALSE(paramsFromJson(nlohmann::json{{"focusShadowClipDeg", bad}}, q, error)) << bad;
-        EXPECT_NE(error.find("focusShadowClipDeg"), std::string::npos) << error;
-        EXPECT_EQ(q.focusShadowClipDeg, 0.0); // nothing changed
-    }
+    EXPECT_EQ(p.focusShadowClipDeg, 1.0); // on by default, to 2.5 m behind the wall (docs/mapping.md)
+    EXPECT_EQ(p.focusShadowClipDepthM, 2.5);
+    EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusShadowClipDeg", 0.0}, {"focusShadowClipDepthM", 4.0}}, p, error)) << error;
+    EXPECT_EQ(p.focusShadowClipDeg, 0.0);
+    EXPECT_EQ(p.focusShadowClipDepthM, 4.0);
+    for (const char *key : {"focusShadowClipDeg", "focusShadowClipDepthM"})
+        for (double bad : {-1.0, 26.0}) {
+            MappingParams q;
+            EXPECT_FALSE(paramsFromJson(nlohmann::json{{key, bad}}, q, error)) << key << bad;
+            EXPECT_NE(error.find(key), std::string::npos) << error;
+            EXPECT_EQ(q.focusShadowClipDeg, 1.0); // nothing changed
+            EXPECT_EQ(q.focusShadowClipDepthM, 2.5);
+        }
 }
