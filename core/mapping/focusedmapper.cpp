@@ -17,6 +17,7 @@ float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
 
 constexpr int kDirSteps = 256; // |cos phi| table resolution
 constexpr std::uint16_t kSeen = 1, kSeenFree = 2; // scanned bits: covered; carved by a miss that could see
+constexpr std::uint16_t kMissCore = 4; // ... missed near the boresight (firstEchoDiscount)
 
 } // namespace
 
@@ -265,6 +266,8 @@ void FocusedMapper::carveFree(const BeamShape &beam)
     std::uint16_t sectorBits[3 * kMissSectors];
     for (int k = 0; k < 3 * kMissSectors; ++k)
         sectorBits[k] = arc ? missSectorBit(k % kMissSectors) : 0;
+    const bool flank = m_params.focusFlankMissDeg > 0 && m_params.focusFlankMissShare < 1;
+    const float tanCore = static_cast<float>(std::tan(m_params.focusFlankMissDeg * std::numbers::pi / 180.0));
     forEachBeamRow(m_grid, b, [&](std::size_t first, int count, float dx0, float dy) {
         for (int k = 0; k < count; ++k) {
             const float dx = dx0 + static_cast<float>(k) * res;
@@ -298,6 +301,9 @@ void FocusedMapper::carveFree(const BeamShape &beam)
             // the cells at the floor too (a cell missed head-on after the grazing misses that
             // took it there keeps its protection).
             seen[c] |= sectorBits[static_cast<int>(arcBase + cross / along * arcScale)];
+            // ... and whether one came near the boresight (firstEchoDiscount).
+            if (flank && std::abs(cross) < along * tanCore)
+                seen[c] |= kMissCore;
             if (!(L[c] > floor))
                 continue;
             // Only the bound: the misses still clear a false echo placed there at full weight
@@ -337,6 +343,10 @@ float FocusedMapper::firstEchoDiscount(float l, std::uint16_t bits, double towar
 {
     // The misses that carved a cell before its first echo weigh now by the angle between this
     // echo's direction and the nearest of theirs, as later misses weigh by the cell's normal.
+    // Misses that all came through the beam's flank (none within focusFlankMissDeg of the
+    // boresight) say little: a surface answers where the boresight meets it.
+    if (m_params.focusFlankMissDeg > 0 && !(bits & kMissCore))
+        l *= static_cast<float>(m_params.focusFlankMissShare);
     if (!(m_params.focusMissArcDeg > 0))
         return l;
     const double deg = missSectorDistanceDeg(bits, towardsCellRad + std::numbers::pi);

@@ -89,6 +89,8 @@ const std::vector<Field> &fields()
         {"focusFreeBeyondM", &MappingParams::focusFreeBeyondM},
         {"focusMissRangeM", &MappingParams::focusMissRangeM},
         {"focusMissArcDeg", &MappingParams::focusMissArcDeg},
+        {"focusFlankMissDeg", &MappingParams::focusFlankMissDeg},
+        {"focusFlankMissShare", &MappingParams::focusFlankMissShare},
         {"focusStartSpanShare", &MappingParams::focusStartSpanShare},
     };
     return table;
@@ -203,6 +205,8 @@ std::string validate(const MappingParams &p)
         range("focusFreeBeyondM", p.focusFreeBeyondM, 0.0, 25.0, "0 to 25 m"),
         range("focusMissRangeM", p.focusMissRangeM, 0.0, 100.0, "0 to 100 m"),
         range("focusMissArcDeg", p.focusMissArcDeg, 0.0, 180.0, "0 (off) to 180 deg"),
+        range("focusFlankMissDeg", p.focusFlankMissDeg, 0.0, 90.0, "0 (off) to 90 deg"),
+        range("focusFlankMissShare", p.focusFlankMissShare, 0.0, 1.0, "0 to 1 (1 = off)"),
         range("focusStartSpanShare", p.focusStartSpanShare, 0.0, 10.0, "0 (off) to 10"),
     };
     for (const std::string &c : checks)

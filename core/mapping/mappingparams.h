@@ -93,6 +93,8 @@ struct MappingParams {
                                        // this close (a wall along the beam answers nothing)
     double focusMissArcDeg = 30.0;     // a cell's first echo keeps the misses before it by the angle
                                        // to their nearest direction: half at this (0 = all kept)
+    double focusFlankMissDeg = 12.0;   // misses only this far or more off the boresight before a cell's
+    double focusFlankMissShare = 0.5;  // first echo: it keeps this share of them (0 deg or 1 = off)
     double focusStartSpanShare = 1.0;  // before focusMinViews views had an echo, the wall square to the
                                        // boresight counts this much across its strip of the beam (0 = off)
 

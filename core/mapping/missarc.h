@@ -8,7 +8,7 @@
 // seen a surface facing that echo's direction.
 //
 // Packed into 12 spare bits of the scanned layer (bits 0 and 1 are the focused mapper's seen
-// flags, 2 and 3 stay free): bit 4 + k is set when a miss came from (the cell's direction to
+// flags, 2 its flag of a miss near the boresight, 3 stays free): bit 4 + k is set when a miss came from (the cell's direction to
 // the sensor in) [30 k, 30 k + 30) deg. One OR per carved cell: the carve is the mapper's
 // hottest loop.
 

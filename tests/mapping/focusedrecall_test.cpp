@@ -129,19 +129,25 @@ TEST(FocusedMapper, TheDrivesFirstViewsPlaceTheWallAcrossTheBeam)
 
 namespace {
 
-// Cell (0.025, 5.025) after misses from `missFrom` (a view looking at it from that side, the
+enum class MissFrom { West, South, SouthFlank };
+
+// Cell (0.025, 5.025) after misses from `from` (a view looking at it from that side, the
 // scene then holding only a wall 4 m behind it), then 4 cm of a drive that sees a wall there
 // head-on from the south (5 m away). Returns its p.
-double afterMissesThenEcho(const MappingParams &params, bool missFromWest)
+double afterMissesThenEcho(const MappingParams &params, MissFrom from)
 {
     auto mapper = makeMapper(Algorithm::Focused, params);
-    // The misses: 1 m of a drive looking along y = 5 from the west (heading 0), or at it from
-    // the south (heading 90, as the echo will), with nothing in front of the far wall.
+    // The misses: 1 m of a drive looking along y = 5 from the west (heading 0), at it from the
+    // south (heading 90, as the echo will), or from the south with the boresight turned 12.5
+    // deg west (the drive along the line of sight x = 0: the cell 12.6-12.8 deg off the
+    // boresight, inside the 13 deg half width), with nothing in front of the far wall.
     {
-        const GroundTruth empty = {missFromWest ? wall(4.0, 0.0, 4.0, 10.0) : wall(-5.0, 9.0, 5.0, 9.0)};
+        const GroundTruth empty = {from == MissFrom::West ? wall(4.0, 0.0, 4.0, 10.0) : wall(-5.0, 9.0, 5.0, 9.0)};
         IdealProfiler prof(empty, {});
         mapDrive(*mapper, prof,
-                 missFromWest ? straightDrive(-5.0, 4.5, -5.0, 5.5, 0.0, 501) : straightDrive(-0.5, -0.5, 0.5, -0.5, 90.0, 501));
+                 from == MissFrom::West    ? straightDrive(-5.0, 4.5, -5.0, 5.5, 0.0, 501)
+                 : from == MissFrom::South ? straightDrive(-0.5, -0.5, 0.5, -0.5, 90.0, 501)
+                                           : straightDrive(0.0, -1.5, 0.0, -0.5, 102.5, 501));
     }
     const GroundTruth truth = {wall(-3.0, 5.0, 3.0, 5.0)};
     IdealProfiler prof(truth, {});
@@ -161,13 +167,33 @@ TEST(FocusedMapper, MissesBeforeTheFirstEchoKeepOnlyWhatCouldHaveSeenIt)
     // occupied (p 0.79). Without the rule the same frames leave it at 0.36; misses from the
     // south, where the echo comes from, are kept either way (0.31).
     MappingParams params;
-    const double west = afterMissesThenEcho(params, true);
+    const double west = afterMissesThenEcho(params, MissFrom::West);
     EXPECT_GT(west, 0.65);
-    const double south = afterMissesThenEcho(params, false);
+    const double south = afterMissesThenEcho(params, MissFrom::South);
     EXPECT_LT(south, 0.65);
     params.focusMissArcDeg = 0;
-    EXPECT_LT(afterMissesThenEcho(params, true), 0.65);
-    EXPECT_NEAR(afterMissesThenEcho(params, false), south, 1e-6);
+    EXPECT_LT(afterMissesThenEcho(params, MissFrom::West), 0.65);
+    EXPECT_NEAR(afterMissesThenEcho(params, MissFrom::South), south, 1e-6);
+}
+
+TEST(FocusedMapper, MissesOnlyThroughTheBeamsFlankBeforeTheFirstEchoCountHalf)
+{
+    // Misses from the south through the beam's flank only (12.6-12.8 deg off the boresight,
+    // beyond focusFlankMissDeg = 12) take the cell to the free bound L = logit(0.12) = -2.0,
+    // from the sector the echo comes from, so the arc keeps them all; but a surface there would
+    // have answered only where the boresight met it, so the first echo keeps half of them
+    // (-1.0) and the same frames as above lift the cell higher than after head-on misses.
+    MappingParams params;
+    const double south = afterMissesThenEcho(params, MissFrom::South);
+    const double flank = afterMissesThenEcho(params, MissFrom::SouthFlank);
+    params.focusFlankMissShare = 1;
+    const double flankOff = afterMissesThenEcho(params, MissFrom::SouthFlank);
+    EXPECT_NEAR(afterMissesThenEcho(params, MissFrom::South), south, 1e-6); // head-on: unchanged
+    EXPECT_NEAR(flankOff, south, 0.06); // both from about the free bound
+    // The echo's 21 frames add logit(south) - logit(0.12) to both; with half the misses kept
+    // the cell starts 1.0 higher.
+    auto logit = [](double p) { return std::log(p / (1 - p)); };
+    EXPECT_NEAR(logit(flank) - logit(flankOff), -0.5 * logit(0.12), 0.1) << flank << " " << flankOff;
 }
 
 TEST(FocusedMapper, RecallRuleParametersAreValidated)
@@ -175,7 +201,9 @@ TEST(FocusedMapper, RecallRuleParametersAreValidated)
     MappingParams p;
     std::string error;
     for (auto [key, bad] : {std::pair{"focusMissArcDeg", -1.0}, std::pair{"focusMissArcDeg", 181.0},
-                            std::pair{"focusStartSpanShare", -0.5}, std::pair{"focusStartSpanShare", 11.0}}) {
+                            std::pair{"focusStartSpanShare", -0.5}, std::pair{"focusStartSpanShare", 11.0},
+                            std::pair{"focusFlankMissDeg", -1.0}, std::pair{"focusFlankMissDeg", 91.0},
+                            std::pair{"focusFlankMissShare", -0.1}, std::pair{"focusFlankMissShare", 1.5}}) {
         EXPECT_FALSE(paramsFromJson(nlohmann::json{{key, bad}}, p, error)) << key << " " << bad;
         EXPECT_NE(error.find(key), std::string::npos) << error;
     }
@@ -184,4 +212,6 @@ TEST(FocusedMapper, RecallRuleParametersAreValidated)
     EXPECT_EQ(p.focusMissArcDeg, 0.0);
     EXPECT_EQ(p.focusStartSpanShare, 0.0);
     EXPECT_EQ(paramsToJson(MappingParams{})["focusMissArcDeg"], 30.0);
+    EXPECT_EQ(paramsToJson(MappingParams{})["focusFlankMissDeg"], 12.0);
+    EXPECT_EQ(paramsToJson(MappingParams{})["focusFlankMissShare"], 0.5);
 }
