@@ -383,6 +383,7 @@ TEST(FocusedMapper, AStepAlongTheBoresightAddsLessToAnEchoThanAStepAcrossIt)
         IdealProfiler prof(truth, {});
         MappingParams params;
         params.focusNoveltyAlong = k == 1 ? 1.0 : 0.0;
+        params.focusStartSpanShare = 0; // the first views' square wall would map it at once (p 0.72)
         auto mapper = makeMapper(Algorithm::Focused, params);
         const std::vector<SensorPose> drive = k == 2 ? straightDrive(1.0, -0.6, 1.0, 0.6, 0.0, 121)
                                                      : straightDrive(0, 0, 1.2, 0, 0.0, k == 3 ? 1 : 121);
