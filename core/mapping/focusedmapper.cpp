@@ -266,9 +266,14 @@ void FocusedMapper::carveFree(const BeamShape &beam)
     const double back = (b.headingRad + std::numbers::pi) / (2 * std::numbers::pi);
     const float arcBase = static_cast<float>((back - std::floor(back)) * kMissSectors + kMissSectors);
     const float arcScale = static_cast<float>(kMissSectors / (2 * std::numbers::pi));
-    std::uint16_t sectorBits[3 * kMissSectors];
-    for (int k = 0; k < 3 * kMissSectors; ++k)
-        sectorBits[k] = arc ? missSectorBit(k % kMissSectors) : 0;
+    // The beam (26 deg) spans at most two 30 deg sectors: the cells right of the boundary
+    // t = tSplit (t = cross / along) are in the first, the others in the next; compared as
+    // cross < along tSplit, without a division per cell.
+    const float first = arcBase - tanH * arcScale;
+    const int lowSector = static_cast<int>(first);
+    const float tSplit = (static_cast<float>(lowSector + 1) - arcBase) / arcScale;
+    const std::uint16_t lowBits = arc ? missSectorBit(lowSector % kMissSectors) : 0;
+    const std::uint16_t highBits = arc ? missSectorBit((lowSector + 1) % kMissSectors) : 0;
     const bool flank = m_params.focusFlankMissDeg > 0 && m_params.focusFlankMissShare < 1;
     const float tanCore = static_cast<float>(std::tan(m_params.focusFlankMissDeg * std::numbers::pi / 180.0));
     forEachBeamRow(m_grid, b, [&](std::size_t first, int count, float dx0, float dy) {
@@ -303,7 +308,7 @@ void FocusedMapper::carveFree(const BeamShape &beam)
             // Where the miss came from, for the cell's first echo (firstEchoDiscount); kept for
             // the cells at the floor too (a cell missed head-on after the grazing misses that
             // took it there keeps its protection).
-            seen[c] |= sectorBits[static_cast<int>(arcBase + cross / along * arcScale)];
+            seen[c] |= cross < along * tSplit ? lowBits : highBits;
             // ... and whether one came near the boresight (firstEchoDiscount).
             if (flank && std::abs(cross) < along * tanCore)
                 seen[c] |= kMissCore;
