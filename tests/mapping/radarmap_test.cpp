@@ -134,12 +134,15 @@ struct Scores {
     double f1() const { return precision + recall > 0 ? 2 * precision * recall / (precision + recall) : 0; }
 };
 
-Scores evaluateDrive(const std::string &scene, const std::string &algorithm)
+// rateHz 0: the module's own frame rate (the default configuration's frame period, about
+// 250 frames/s), as radar-map runs without --rate.
+Scores evaluateDrive(const std::string &scene, const std::string &algorithm, int rateHz = 50)
 {
-    // 50 frames/s instead of the module's 250 keeps the suite short; docs/mapping.md has both.
+    // 50 frames/s instead of the module's keeps most checks short; docs/mapping.md has both.
     const std::string prefix = std::string(RADAR_BINARY_DIR) + "/radar-map-e2e-" + scene + "-" + algorithm;
     const Result r = run("--scene " + std::string(RADAR_SOURCE_DIR) + "/resources/scenes/" + scene + ".json --out " + prefix
-                         + " --algorithm " + algorithm + " --rate 50 --evaluate");
+                         + " --algorithm " + algorithm + (rateHz > 0 ? " --rate " + std::to_string(rateHz) : std::string())
+                         + " --evaluate");
     Scores q;
     std::smatch m;
     const std::regex line(R"(precision=([0-9.]+) recall=([0-9.]+))");
@@ -154,22 +157,39 @@ TEST(RadarMap, FocusedBeatsTheThesisOnEveryShippedDrive)
 {
     // Simulator, processing and mapping end to end, one parameter set: on every shipped drive
     // the focused algorithm (the default) keeps most of the walls and draws far fewer false
-    // cells than the thesis'. Measured at 50 frames/s (docs/mapping.md), focused / thesis:
-    // precision 0.813 / 0.426, 0.639 / 0.085, 0.836 / 0.409, 0.871 / 0.278; recall 0.894 /
-    // 0.987, 0.852 / 0.777, 0.903 / 1.000, 0.913 / 1.000 (entrance-hall, corridor-drive,
-    // pillar-room, l-hall); F1 0.26 to 0.58 above the thesis'. The issue's goals (F1 >= 0.8
-    // with precision >= 0.7 everywhere, recall within 0.05 of the thesis') are not all met
-    // yet: docs/mapping.md lists which and why.
+    // cells than the thesis'. Measured at 50 frames/s, focused / thesis: precision 0.831 /
+    // 0.426, 0.734 / 0.085, 0.835 / 0.409, 0.874 / 0.278; recall 0.941 / 0.987, 0.890 / 0.777,
+    // 0.924 / 1.000, 0.914 / 1.000 (entrance-hall, corridor-drive, pillar-room, l-hall); F1
+    // 0.29 to 0.65 above the thesis'.
     for (const char *scene : {"entrance-hall", "corridor-drive", "pillar-room", "l-hall"}) {
         const Scores focused = evaluateDrive(scene, "focused"), thesis = evaluateDrive(scene, "radar");
         ASSERT_GE(focused.precision, 0.0) << scene;
         ASSERT_GE(thesis.precision, 0.0) << scene;
-        EXPECT_GT(focused.f1(), thesis.f1() + 0.2) << scene;
-        EXPECT_GT(focused.f1(), 0.7) << scene;
-        EXPECT_GT(focused.precision, thesis.precision + 0.35) << scene;
-        EXPECT_GT(focused.precision, 0.6) << scene;
-        EXPECT_GT(focused.recall, 0.83) << scene;
-        EXPECT_GT(focused.recall, thesis.recall - 0.12) << scene;
+        EXPECT_GT(focused.f1(), thesis.f1() + 0.25) << scene;
+        EXPECT_GT(focused.f1(), 0.78) << scene;
+        EXPECT_GT(focused.precision, thesis.precision + 0.38) << scene;
+        EXPECT_GT(focused.precision, 0.7) << scene;
+        EXPECT_GT(focused.recall, 0.88) << scene;
+        EXPECT_GT(focused.recall, thesis.recall - 0.1) << scene;
+    }
+}
+
+TEST(RadarMap, FocusedMeetsTheGoalsAtTheModulesFrameRate)
+{
+    // The goals of docs/mapping.md at the module's frame rate, as a user's radar-map runs:
+    // F1 >= 0.8 with precision >= 0.7, F1 at least 0.2 above the thesis', recall at most 0.05
+    // below it. Measured: 0.846 / 0.941, 0.737 / 0.908, 0.874 / 0.951, 0.889 / 0.951 against
+    // the thesis' 0.361 / 0.987, 0.085 / 0.807, 0.368 / 1.000, 0.217 / 1.000. pillar-room and
+    // l-hall meet the recall goal by one sample (508 of 534, 597 of 628; the printed recall is
+    // rounded to 0.001, so the margin here is 0.0005).
+    for (const char *scene : {"entrance-hall", "corridor-drive", "pillar-room", "l-hall"}) {
+        const Scores focused = evaluateDrive(scene, "focused", 0), thesis = evaluateDrive(scene, "radar", 0);
+        ASSERT_GE(focused.precision, 0.0) << scene;
+        ASSERT_GE(thesis.precision, 0.0) << scene;
+        EXPECT_GE(focused.f1(), 0.8) << scene;
+        EXPECT_GE(focused.precision, 0.7) << scene;
+        EXPECT_GE(focused.f1(), thesis.f1() + 0.2) << scene;
+        EXPECT_GE(focused.recall, thesis.recall - 0.05 - 0.0005) << scene;
     }
 }
 
