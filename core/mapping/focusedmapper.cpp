@@ -384,10 +384,7 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
         }
     }
     const double res = m_grid.resolution();
-    const int cx0 = std::max(m_grid.originX(), static_cast<int>(std::floor(x0 / res)));
-    const int cy0 = std::max(m_grid.originY(), static_cast<int>(std::floor(y0 / res)));
-    const int cx1 = std::min(m_grid.originX() + m_grid.width() - 1, static_cast<int>(std::floor(x1 / res)));
-    const int cy1 = std::min(m_grid.originY() + m_grid.height() - 1, static_cast<int>(std::floor(y1 / res)));
+    const CellBox box = m_grid.cellsWithin(x0, y0, x1, y1);
     float *L = m_grid.occupancy().data(), *nx = m_grid.normalX().data(), *ny = m_grid.normalY().data();
     std::uint16_t *seen = m_grid.scanned().data();
     const double hit = m_params.focusHitLogOdds * weight;
@@ -397,8 +394,8 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
     const double ringIn = std::max(0.0, t.rangeM - 2.51 * sr), ringOut = t.rangeM + 2.51 * sr;
     const double ringIn2 = ringIn * ringIn, ringOut2 = ringOut * ringOut;
     const bool clip = m_params.focusShadowClipDeg > 0 && m_params.focusShadowP < 1.0;
-    for (int cy = cy0; cy <= cy1; ++cy)
-        for (int cx = cx0; cx <= cx1; ++cx) {
+    for (int cy = box.y0; cy <= box.y1; ++cy)
+        for (int cx = box.x0; cx <= box.x1; ++cx) {
             const double dx = (cx + 0.5) * res - beam.sx, dy = (cy + 0.5) * res - beam.sy;
             const double d2 = dx * dx + dy * dy;
             if (d2 < ringIn2 || d2 > ringOut2)

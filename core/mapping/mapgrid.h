@@ -10,6 +10,7 @@
 // all layers; 100 m x 100 m at 5 cm = 4 M cells = 88 MB. The baseline keeps only occupancy and
 // bits (6 bytes per cell).
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -48,6 +49,13 @@ public:
         return static_cast<std::size_t>(cy - m_oy) * m_w + static_cast<std::size_t>(cx - m_ox);
     }
 
+    // The grid's cells that overlap the world box [x0, x1] x [y0, y1] (metres); empty when
+    // none do.
+    CellBox cellsWithin(double x0, double y0, double x1, double y1) const
+    {
+        return {std::max(m_ox, worldCell(x0)), std::max(m_oy, worldCell(y0)), std::min(m_ox + m_w - 1, worldCell(x1)),
+                std::min(m_oy + m_h - 1, worldCell(y1))};
+    }
     bool covers(const CellBox &box) const
     {
         return box.empty() || (m_w > 0 && contains(box.x0, box.y0) && contains(box.x1, box.y1));

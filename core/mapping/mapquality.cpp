@@ -58,6 +58,8 @@ bool occupiedNear(const MapSnapshot &m, double x, double y, const QualityOptions
     return false;
 }
 
+} // namespace
+
 bool nearTruth(const GroundTruth &truth, const QualityOptions &o, double x, double y)
 {
     for (const auto &[px, py] : o.pointTargets)
@@ -65,8 +67,6 @@ bool nearTruth(const GroundTruth &truth, const QualityOptions &o, double x, doub
             return true;
     return distanceToTruth(truth, x, y) <= o.toleranceM;
 }
-
-} // namespace
 
 MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const std::vector<SensorPose> &drive,
                        const QualityOptions &o)

@@ -36,6 +36,10 @@ struct MapQuality {
     std::vector<std::array<double, 2>> missedPoints; // seeable surface points with no occupied cell near
 };
 
+// Whether an occupied cell at (x, y) counts as true: within the tolerance of a true surface or
+// of one of the point targets.
+bool nearTruth(const GroundTruth &truth, const QualityOptions &options, double x, double y);
+
 MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const std::vector<SensorPose> &drive,
                        const QualityOptions &options = {});
 

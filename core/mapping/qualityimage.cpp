@@ -7,28 +7,25 @@ namespace radar::mapping {
 
 namespace {
 
-bool nearTruePoint(const GroundTruth &truth, const QualityOptions &o, double x, double y)
+// Fills the k x k pixels of cell (col, row) of the map (row 0 south, image row 0 north).
+void paintCell(RgbImage &img, const MapSnapshot &m, int k, int col, int row, const std::uint8_t c[3])
 {
-    for (const auto &[px, py] : o.pointTargets)
-        if (std::hypot(x - px, y - py) <= o.toleranceM)
-            return true;
-    return distanceToTruth(truth, x, y) <= o.toleranceM;
+    if (row < 0 || col < 0 || row >= m.height || col >= m.width)
+        return;
+    const int py = (m.height - 1 - row) * k;
+    for (int dy = 0; dy < k; ++dy)
+        for (int dx = 0; dx < k; ++dx)
+            img.set(col * k + dx, py + dy, c[0], c[1], c[2]);
 }
 
-// Fills the k x k pixels of the cell that holds (x, y) metres, and `grow` cells around it.
+// The cell that holds world point (x, y) metres, and `grow` cells around it.
 void mark(RgbImage &img, const MapSnapshot &m, int k, double x, double y, int grow, const std::uint8_t c[3])
 {
     const int col = static_cast<int>(std::floor(x / m.resolution)) - m.originX;
     const int row = static_cast<int>(std::floor(y / m.resolution)) - m.originY;
     for (int r = row - grow; r <= row + grow; ++r)
-        for (int cc = col - grow; cc <= col + grow; ++cc) {
-            if (r < 0 || cc < 0 || r >= m.height || cc >= m.width)
-                continue;
-            const int py = (m.height - 1 - r) * k;
-            for (int dy = 0; dy < k; ++dy)
-                for (int dx = 0; dx < k; ++dx)
-                    img.set(cc * k + dx, py + dy, c[0], c[1], c[2]);
-        }
+        for (int cc = col - grow; cc <= col + grow; ++cc)
+            paintCell(img, m, k, cc, r, c);
 }
 
 // The part of the map worth looking at: the true surfaces and every occupied cell, a metre
@@ -87,10 +84,8 @@ RgbImage qualityImage(const MapSnapshot &full, const GroundTruth &truth, const M
     const int k = std::max(1, scale);
     RgbImage img(m.width * k, m.height * k);
     for (int row = 0; row < m.height; ++row)
-        for (int col = 0; col < m.width; ++col) {
-            const std::size_t i = m.index(col, row);
-            mark(img, m, k, m.cellCentreX(col), m.cellCentreY(row), 0, m.observed(i) ? kSeenCell : kUnseenCell);
-        }
+        for (int col = 0; col < m.width; ++col)
+            paintCell(img, m, k, col, row, m.observed(m.index(col, row)) ? kSeenCell : kUnseenCell);
     // The truth first, so that a mapped cell on it shows.
     for (const Surface &s : truth) {
         const int n = std::max(1, static_cast<int>(std::ceil(2 * s.length() / m.resolution)));
@@ -103,8 +98,8 @@ RgbImage qualityImage(const MapSnapshot &full, const GroundTruth &truth, const M
         for (int col = 0; col < m.width; ++col) {
             if (!(m.occupancy[m.index(col, row)] > o.occupiedThresh))
                 continue;
-            const double x = m.cellCentreX(col), y = m.cellCentreY(row);
-            mark(img, m, k, x, y, 0, nearTruePoint(truth, o, x, y) ? kTrueCell : kFalseCell);
+            const bool isTrue = nearTruth(truth, o, m.cellCentreX(col), m.cellCentreY(row));
+            paintCell(img, m, k, col, row, isTrue ? kTrueCell : kFalseCell);
         }
     // Missed points last and a cell larger: a few of them along a wall are what recall lost.
     for (const auto &[x, y] : quality.missedPoints)

@@ -31,16 +31,13 @@ int placeSquareWall(MapGrid &g, const BeamShape &beam, const SquareWall &w)
             y0 = std::min(y0, y);
             y1 = std::max(y1, y);
         }
-    const int cx0 = std::max(g.originX(), static_cast<int>(std::floor(x0 / res)));
-    const int cy0 = std::max(g.originY(), static_cast<int>(std::floor(y0 / res)));
-    const int cx1 = std::min(g.originX() + g.width() - 1, static_cast<int>(std::floor(x1 / res)));
-    const int cy1 = std::min(g.originY() + g.height() - 1, static_cast<int>(std::floor(y1 / res)));
+    const CellBox box = g.cellsWithin(x0, y0, x1, y1);
     float *L = g.occupancy().data(), *nx = g.normalX().data(), *ny = g.normalY().data();
     std::uint16_t *seen = g.scanned().data();
     const double tanSpan = std::tan(w.halfSpanRad);
     int changed = 0;
-    for (int cy = cy0; cy <= cy1; ++cy)
-        for (int cx = cx0; cx <= cx1; ++cx) {
+    for (int cy = box.y0; cy <= box.y1; ++cy)
+        for (int cx = box.x0; cx <= box.x1; ++cx) {
             const double dx = (cx + 0.5) * res - beam.sx, dy = (cy + 0.5) * res - beam.sy;
             const double along = dx * ux + dy * uy, cross = ux * dy - uy * dx;
             const double zr = (along - w.rangeM) / sr;
