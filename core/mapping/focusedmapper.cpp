@@ -15,7 +15,8 @@ namespace {
 
 float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
 
-constexpr int kDirSteps = 256; // |cos phi| table resolution
+constexpr int kDirSteps = 256; // cos^2 phi table resolution
+constexpr float kDirBandM = 0.5f; // ... one table per this much range
 constexpr std::uint16_t kSeen = 1, kSeenFree = 2; // scanned bits: covered; carved by a miss that could see
 constexpr std::uint16_t kMissCore = 4; // ... missed near the boresight (firstEchoDiscount)
 
@@ -35,12 +36,22 @@ FocusedMapper::FocusedMapper(const MappingParams &params)
     m_bearing.rangeMaxM = params.rangeMaxM;
     m_bearing.ambiguity = params.focusAmbiguity;
     // A miss weighs by the echo a surface with the cell's normal would have given at that
-    // incidence: half at focusNormalDeg, the specular lobe's shape (thesis 6.2.2).
-    const double half = params.focusNormalDeg * std::numbers::pi / 180.0;
-    m_dirWeight.resize(kDirSteps + 1);
-    for (int k = 0; k <= kDirSteps; ++k) {
-        const double phi = std::acos(double(k) / kDirSteps);
-        m_dirWeight[k] = static_cast<float>(std::exp(-std::numbers::ln2 * (phi / half) * (phi / half)));
+    // incidence: half at focusNormalDeg, the specular lobe's shape (thesis 6.2.2). A far wall's
+    // echo stands less above the threshold, so less of its lobe is detected: beyond
+    // focusRangeRefM the half angle shrinks as (focusRangeRefM / r)^focusNormalFalloff. One
+    // table per kDirBandM of range (the carve's hottest loop looks it up per cell).
+    const bool falloff = params.focusNormalFalloff > 0 && params.focusRangeRefM > 0;
+    m_dirBands = falloff ? static_cast<int>(std::ceil(params.rangeMaxM / kDirBandM)) + 2 : 1;
+    m_dirWeight.resize(static_cast<std::size_t>(m_dirBands) * (kDirSteps + 1));
+    for (int band = 0; band < m_dirBands; ++band) {
+        const double r = (band + 0.5) * kDirBandM;
+        const double scale = falloff && r > params.focusRangeRefM ? std::pow(params.focusRangeRefM / r, params.focusNormalFalloff) : 1.0;
+        const double half = params.focusNormalDeg * scale * std::numbers::pi / 180.0;
+        for (int k = 0; k <= kDirSteps; ++k) {
+            const double phi = std::acos(std::sqrt(double(k) / kDirSteps));
+            m_dirWeight[static_cast<std::size_t>(band) * (kDirSteps + 1) + k] =
+                static_cast<float>(std::exp(-std::numbers::ln2 * (phi / half) * (phi / half)));
+        }
     }
 }
 
@@ -258,6 +269,11 @@ void FocusedMapper::carveFree(const BeamShape &beam)
     // A profile without any echo shows free space only near the sensor (focusMissRangeM): its
     // beam may run along a wall at a grazing angle, through it beyond a few metres.
     const float blindD = m_zones.empty() ? static_cast<float>(m_params.focusMissRangeM) : 1e30f;
+    // Such a miss also has the full bound (m_freeFloor at L_min: the entries in front of the
+    // first echo); found once per profile, so that the cell loop compares an index.
+    const float seeFreeD = std::min(blindD, nearestWall);
+    const int freeEnd = static_cast<int>(std::find_if(m_freeFloor.begin(), m_freeFloor.end(), [&](float f) { return f != m_lMin && f != 0.0f; })
+                                         - m_freeFloor.begin());
     // The sector of the direction from a cell to the sensor: the boresight's opposite plus the
     // cell's offset in the beam (atan(t) ~ t within 0.3 deg at the 13 deg half width), in
     // sectors counted from a whole number of turns below, so that the conversion truncates a
@@ -303,15 +319,15 @@ void FocusedMapper::carveFree(const BeamShape &beam)
             // profile has no echo at all, and nearer than every wall the map holds in the beam
             // (the rays of a wall mapped in dashes slip through its gaps, and a beam whose flank
             // crossed a wall there saw through it).
-            if (floor == m_lMin && d <= blindD && d <= nearestWall)
-                seen[c] |= kSeenFree;
+            std::uint16_t bits = e < freeEnd && d <= seeFreeD ? kSeenFree : 0;
             // Where the miss came from, for the cell's first echo (firstEchoDiscount); kept for
             // the cells at the floor too (a cell missed head-on after the grazing misses that
             // took it there keeps its protection).
-            seen[c] |= cross < along * tSplit ? lowBits : highBits;
+            bits |= cross < along * tSplit ? lowBits : highBits;
             // ... and whether one came near the boresight (firstEchoDiscount).
             if (flank && std::abs(cross) < along * tanCore)
-                seen[c] |= kMissCore;
+                bits |= kMissCore;
+            seen[c] |= bits;
             if (!(L[c] > floor))
                 continue;
             // Only the bound: the misses still clear a false echo placed there at full weight
@@ -319,8 +335,11 @@ void FocusedMapper::carveFree(const BeamShape &beam)
             float w = m_freeW[e] * nu;
             const float n2 = nx[c] * nx[c] + ny[c] * ny[c];
             if (n2 > 0.0f) {
-                const float cs = std::abs(nx[c] * dx + ny[c] * dy) / (d * std::sqrt(n2));
-                w *= m_dirWeight[static_cast<int>(std::min(cs, 1.0f) * kDirSteps)];
+                // The table is indexed by cos^2 phi: no square root per cell.
+                const float dot = nx[c] * dx + ny[c] * dy;
+                const float cs2 = dot * dot / (d2 * n2);
+                const int band = std::min(m_dirBands - 1, static_cast<int>(d * (1.0f / kDirBandM)));
+                w *= m_dirWeight[static_cast<std::size_t>(band) * (kDirSteps + 1) + static_cast<std::size_t>(std::min(cs2, 1.0f) * kDirSteps)];
             }
             L[c] = std::max(L[c] - w, floor);
         }

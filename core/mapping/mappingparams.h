@@ -63,7 +63,9 @@ struct MappingParams {
     double focusFreeLogOdds = 0.25;    // free evidence of one new view in front of the first echo
     double focusFreeMarginM = 0.3;     // free space ends this far before the first echo
     double focusPassDb = -8.0;         // two-way loss through each echo (brick, Table 6.1)
-    double focusNormalDeg = 13.0;      // a miss this far from a cell's normal counts half
+    double focusNormalDeg = 13.0;      // a miss this far from a cell's normal counts half ...
+    double focusNormalFalloff = 0.5;   // ... beyond focusRangeRefM that angle times (focusRangeRefM / r)
+                                       // to this power: a far wall answers only nearer its normal (0 = off)
     double focusLevelSpanDb = 30.0;    // echoes this much above the profile's median count fully
     double focusStrongDb = 25.0;       // a bin this much above the median ends the free carve
     double focusNoveltyM = 0.02;       // a view counts fully when the sensor moved this far ...

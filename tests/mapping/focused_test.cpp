@@ -277,7 +277,7 @@ TEST(FocusedMapper, NamedAndParsedLikeTheOthers)
     EXPECT_TRUE(paramsFromJson(nlohmann::json{{"focusHistory", 16}}, p, error)) << error;
     EXPECT_EQ(p.focusHistory, 16);
     for (const char *key : {"focusBridgeM", "focusBridgeDeg", "focusBridgeFreeP", "focusRangeRefM", "focusFreeRayDeg", "focusMissRangeM",
-                            "focusNoveltyAlong", "focusNoveltyAlongDeg"}) {
+                            "focusNoveltyAlong", "focusNoveltyAlongDeg", "focusNormalFalloff"}) {
         EXPECT_FALSE(paramsFromJson(nlohmann::json{{key, -1.0}}, p, error)) << key;
         EXPECT_NE(error.find(key), std::string::npos) << error;
     }

@@ -139,7 +139,7 @@ struct Scores {
 Scores evaluateDrive(const std::string &scene, const std::string &algorithm, int rateHz = 50)
 {
     // 50 frames/s instead of the module's keeps most checks short; docs/mapping.md has both.
-    const std::string prefix = std::string(RADAR_BINARY_DIR) + "/radar-map-e2e-" + scene + "-" + algorithm;
+    const std::string prefix = std::string(RADAR_BINARY_DIR) + "/radar-map-e2e-" + scene + "-" + algorithm + "-" + std::to_string(rateHz);
     const Result r = run("--scene " + std::string(RADAR_SOURCE_DIR) + "/resources/scenes/" + scene + ".json --out " + prefix
                          + " --algorithm " + algorithm + (rateHz > 0 ? " --rate " + std::to_string(rateHz) : std::string())
                          + " --evaluate");
@@ -178,10 +178,10 @@ TEST(RadarMap, FocusedMeetsTheGoalsAtTheModulesFrameRate)
 {
     // The goals of docs/mapping.md at the module's frame rate, as a user's radar-map runs:
     // F1 >= 0.8 with precision >= 0.7, F1 at least 0.2 above the thesis', recall at most 0.05
-    // below it. Measured: 0.846 / 0.941, 0.737 / 0.908, 0.874 / 0.951, 0.889 / 0.951 against
-    // the thesis' 0.361 / 0.987, 0.085 / 0.807, 0.368 / 1.000, 0.217 / 1.000. pillar-room and
-    // l-hall meet the recall goal by one sample (508 of 534, 597 of 628; the printed recall is
-    // rounded to 0.001, so the margin here is 0.0005).
+    // below it. Measured: 0.846 / 0.941, 0.733 / 0.905, 0.871 / 0.951, 0.882 / 0.984 against
+    // the thesis' 0.361 / 0.987, 0.085 / 0.807, 0.368 / 1.000, 0.217 / 1.000. pillar-room
+    // meets the recall goal by one sample (508 of 534; the printed recall is rounded to 0.001,
+    // so the margin here is 0.0005).
     for (const char *scene : {"entrance-hall", "corridor-drive", "pillar-room", "l-hall"}) {
         const Scores focused = evaluateDrive(scene, "focused", 0), thesis = evaluateDrive(scene, "radar", 0);
         ASSERT_GE(focused.precision, 0.0) << scene;
@@ -190,6 +190,22 @@ TEST(RadarMap, FocusedMeetsTheGoalsAtTheModulesFrameRate)
         EXPECT_GE(focused.precision, 0.7) << scene;
         EXPECT_GE(focused.f1(), thesis.f1() + 0.2) << scene;
         EXPECT_GE(focused.recall, thesis.recall - 0.05 - 0.0005) << scene;
+    }
+}
+
+TEST(RadarMap, FocusedRecallsTheFarWallsOfTheLHallAtOtherFrameRates)
+{
+    // l-hall's end wall (18 m away) and the walls seen through the x = 16 m wall are seen
+    // straight on for a few views, then for seconds at 10-25 deg incidence, where so far a
+    // wall no longer answers. With one lobe width at every range those misses wore them away
+    // at most frame rates (recall 0.932, 0.882 and 0.923 at 150, 175 and 250 frames/s; the
+    // thesis' is 1.000 at each); with the lobe narrowing beyond focusRangeRefM
+    // (focusNormalFalloff) 0.965, 0.978 and 0.976.
+    for (int hz : {150, 175, 250}) {
+        const Scores focused = evaluateDrive("l-hall", "focused", hz);
+        ASSERT_GE(focused.precision, 0.0) << hz;
+        EXPECT_GE(focused.recall, 0.95) << hz;
+        EXPECT_GE(focused.precision, 0.8) << hz;
     }
 }
 
