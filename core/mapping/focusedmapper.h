@@ -71,7 +71,7 @@ private:
     std::vector<const Target *> m_order;      // scratch of update
     std::vector<double> m_passF, m_passW;     // buildFreeTable's powers per echoes passed
     std::vector<float> m_freeW, m_freeFloor;  // per range step
-    std::vector<float> m_dirWeight;           // per range band and |cos phi| step
+    std::vector<float> m_dirWeight;           // per range band and cos^2 phi step
     int m_dirBands = 1;
     std::vector<float> m_freeFloorWall;                   // ... behind a wall the map holds
     std::vector<float> m_rayD, m_wallD;                   // first confident cell per ray of the carve
