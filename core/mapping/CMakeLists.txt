@@ -8,6 +8,7 @@ find_package(PNG REQUIRED)
 set_target_properties(ZLIB::ZLIB PNG::PNG PROPERTIES IMPORTED_GLOBAL TRUE)
 add_library(radar_mapping STATIC
   echobearing.cpp
+  echoprior.cpp
   focusedmapper.cpp
   groundtruth.cpp
   idealprofile.cpp

@@ -1,5 +1,6 @@
 #include "focusedmapper.h"
 
+#include "echoprior.h"
 #include "missarc.h"
 #include "shadowrays.h"
 #include "squarewall.h"
@@ -18,7 +19,6 @@ float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
 constexpr int kDirSteps = 256; // cos^2 phi table resolution
 constexpr float kDirBandM = 0.5f; // ... one table per this much range
 constexpr std::uint16_t kSeen = 1, kSeenFree = 2; // scanned bits: covered; carved by a miss that could see
-constexpr std::uint16_t kMissCore = 4; // ... missed near the boresight (firstEchoDiscount)
 
 } // namespace
 
@@ -320,13 +320,13 @@ void FocusedMapper::carveFree(const BeamShape &beam)
             // (the rays of a wall mapped in dashes slip through its gaps, and a beam whose flank
             // crossed a wall there saw through it).
             std::uint16_t bits = e < freeEnd && d <= seeFreeD ? kSeenFree : 0;
-            // Where the miss came from, for the cell's first echo (firstEchoDiscount); kept for
+            // Where the miss came from, for the cell's first echo (firstEchoPrior, echoprior.h); kept for
             // the cells at the floor too (a cell missed head-on after the grazing misses that
             // took it there keeps its protection).
             bits |= cross < along * tSplit ? lowBits : highBits;
-            // ... and whether one came near the boresight (firstEchoDiscount).
+            // ... and whether one came near the boresight (firstEchoPrior, echoprior.h).
             if (flank && std::abs(cross) < along * tanCore)
-                bits |= kMissCore;
+                bits |= kMissCoreBit;
             seen[c] |= bits;
             if (!(L[c] > floor))
                 continue;
@@ -364,23 +364,6 @@ void FocusedMapper::placeStartSpan(const BeamShape &beam, const Target &t, const
     s.maxLogOdds = m_lMax;
     if (s.halfSpanRad > 0 && !shadowed(beam, t.rangeM, {-s.halfSpanRad, 0.0, s.halfSpanRad}))
         placeSquareWall(m_grid, beam, s);
-}
-
-float FocusedMapper::firstEchoDiscount(float l, std::uint16_t bits, double towardsCellRad) const
-{
-    // The misses that carved a cell before its first echo weigh now by the angle between this
-    // echo's direction and the nearest of theirs, as later misses weigh by the cell's normal.
-    // Misses that all came through the beam's flank (none within focusFlankMissDeg of the
-    // boresight) say little: a surface answers where the boresight meets it.
-    if (m_params.focusFlankMissDeg > 0 && !(bits & kMissCore))
-        l *= static_cast<float>(m_params.focusFlankMissShare);
-    if (!(m_params.focusMissArcDeg > 0))
-        return l;
-    const double deg = missSectorDistanceDeg(bits, towardsCellRad + std::numbers::pi);
-    if (deg <= 0)
-        return l;
-    const double phi = deg / m_params.focusMissArcDeg;
-    return static_cast<float>(l * std::exp(-std::numbers::ln2 * phi * phi));
 }
 
 void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingFit &fit, double weight)
@@ -434,8 +417,11 @@ void FocusedMapper::place(const BeamShape &beam, const Target &t, const BearingF
                                       m_params.focusShadowClipDepthM))
                 continue;
             const std::size_t c = m_grid.index(cx, cy);
-            if (nx[c] == 0.0f && ny[c] == 0.0f && L[c] < 0.0f)
-                L[c] = firstEchoDiscount(L[c], seen[c], beam.headingRad + psi);
+            // The free evidence this echo keeps (echoprior.h): its first echo by the
+            // directions of the misses before it, a later one by the angle to its normal.
+            if (L[c] < 0.0f)
+                L[c] = nx[c] == 0.0f && ny[c] == 0.0f ? firstEchoPrior(L[c], seen[c], beam.headingRad + psi, m_params)
+                                                      : otherFacePrior(L[c], nx[c], ny[c], -dx / d, -dy / d, m_params);
             L[c] = static_cast<float>(std::min<double>(L[c] + hit * w, m_lMax));
             nx[c] -= static_cast<float>(w * dx / d);
             ny[c] -= static_cast<float>(w * dy / d);

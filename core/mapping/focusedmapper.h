@@ -9,7 +9,8 @@
 // echo at all, nearer than the walls the map holds in the beam); elsewhere the misses clear
 // false echoes but show at most "unknown". Cells keep log-odds, the accumulated normal, whether
 // they were seen, whether such a miss saw them free and the sectors their misses came from (a
-// cell's first echo keeps only the misses that could have seen it, missarc.h). Before the views
+// cell's first echo keeps only the misses that could have seen it, and an echo from another face
+// than its normal only those that could have seen that face: echoprior.h). Before the views
 // can tell a bearing (a drive's first views), a wall square to the boresight is placed across
 // its strip of the beam (squarewall.h).
 
@@ -54,7 +55,6 @@ private:
     void bridgeAt(const BeamShape &beam, double rangeM, double bearingRad);
     void novelty(const SensorPose &pose); // sets m_nu and m_nuHit
     void placeStartSpan(const BeamShape &beam, const Target &t, const BearingFit &fit, double level);
-    float firstEchoDiscount(float l, std::uint16_t bits, double towardsCellRad) const;
     double carveEnd(const BeamShape &beam) const;
     bool shadowed(const BeamShape &beam, double rangeM, std::initializer_list<double> bearings) const;
 

@@ -94,6 +94,7 @@ const std::vector<Field> &fields()
         {"focusMissArcDeg", &MappingParams::focusMissArcDeg},
         {"focusFlankMissDeg", &MappingParams::focusFlankMissDeg},
         {"focusFlankMissShare", &MappingParams::focusFlankMissShare},
+        {"focusOtherFaceDeg", &MappingParams::focusOtherFaceDeg},
         {"focusStartSpanShare", &MappingParams::focusStartSpanShare},
     };
     return table;
@@ -213,6 +214,7 @@ std::string validate(const MappingParams &p)
         range("focusMissArcDeg", p.focusMissArcDeg, 0.0, 180.0, "0 (off) to 180 deg"),
         range("focusFlankMissDeg", p.focusFlankMissDeg, 0.0, 90.0, "0 (off) to 90 deg"),
         range("focusFlankMissShare", p.focusFlankMissShare, 0.0, 1.0, "0 to 1 (1 = off)"),
+        range("focusOtherFaceDeg", p.focusOtherFaceDeg, 0.0, 180.0, "0 (off) to 180 deg"),
         range("focusStartSpanShare", p.focusStartSpanShare, 0.0, 10.0, "0 (off) to 10"),
     };
     for (const std::string &c : checks)

@@ -99,6 +99,8 @@ struct MappingParams {
                                        // to their nearest direction: half at this (0 = all kept)
     double focusFlankMissDeg = 12.0;   // misses only this far or more off the boresight before a cell's
     double focusFlankMissShare = 0.5;  // first echo: it keeps this share of them (0 deg or 1 = off)
+    double focusOtherFaceDeg = 26.0;   // an echo this far or more from a cell's normal is another face:
+                                       // it keeps the free evidence by the normal's lobe (0 = off)
     double focusStartSpanShare = 1.0;  // before focusMinViews views had an echo, the wall square to the
                                        // boresight counts this much across its strip of the beam (0 = off)
 

@@ -21,6 +21,7 @@ namespace radar::mapping {
 constexpr int kMissSectors = 12;
 constexpr double kMissSectorDeg = 360.0 / kMissSectors;
 constexpr int kMissSectorShift = 4;
+constexpr std::uint16_t kMissCoreBit = 4; // bit 2: a miss came within focusFlankMissDeg of the boresight
 constexpr std::uint16_t kMissSectorMask = static_cast<std::uint16_t>(((1u << kMissSectors) - 1) << kMissSectorShift);
 
 // The sector of a direction in radians (any value, wrapped).

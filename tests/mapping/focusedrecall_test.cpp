@@ -1,8 +1,10 @@
-// The focused algorithm's two recall rules against hand-computed cases: the misses a cell had
+// The focused algorithm's recall rules against hand-computed cases: the misses a cell had
 // before its first echo (missarc.h: the arc of their directions; the first echo keeps them by
-// the angle to it) and the wall square to the boresight across its strip of the beam before
-// the views can tell a bearing (squarewall.h: the drive's first views).
+// the angle to it), an echo from another face than the cell's normal (echoprior.h) and the
+// wall square to the boresight across its strip of the beam before the views can tell a
+// bearing (squarewall.h: the drive's first views).
 
+#include "echoprior.h"
 #include "focusedmapper.h"
 #include "mapgrid.h"
 #include "mappingparams.h"
@@ -129,7 +131,7 @@ TEST(FocusedMapper, TheDrivesFirstViewsPlaceTheWallAcrossTheBeam)
 
 namespace {
 
-enum class MissFrom { West, South, SouthFlank };
+enum class MissFrom { West, South, SouthFlank, WestAfterAnEcho };
 
 // Cell (0.025, 5.025) after misses from `from` (a view looking at it from that side, the
 // scene then holding only a wall 4 m behind it), then 4 cm of a drive that sees a wall there
@@ -137,6 +139,13 @@ enum class MissFrom { West, South, SouthFlank };
 double afterMissesThenEcho(const MappingParams &params, MissFrom from)
 {
     auto mapper = makeMapper(Algorithm::Focused, params);
+    // An echo from the west first (a wall's edge at x = 0.025 seen head-on from x = -5 m):
+    // the cell has a normal (180 deg) before the misses.
+    if (from == MissFrom::WestAfterAnEcho) {
+        IdealProfiler prof({wall(0.025, 4.0, 0.025, 6.0)}, {});
+        mapDrive(*mapper, prof, straightDrive(-5.0, 4.9, -5.0, 5.1, 0.0, 101));
+        from = MissFrom::West;
+    }
     // The misses: 1 m of a drive looking along y = 5 from the west (heading 0), at it from the
     // south (heading 90, as the echo will), or from the south with the boresight turned 12.5
     // deg west (the drive along the line of sight x = 0: the cell 12.6-12.8 deg off the
@@ -196,6 +205,43 @@ TEST(FocusedMapper, MissesOnlyThroughTheBeamsFlankBeforeTheFirstEchoCountHalf)
     EXPECT_NEAR(logit(flank) - logit(flankOff), -0.5 * logit(0.12), 0.1) << flank << " " << flankOff;
 }
 
+TEST(EchoPrior, AnotherFaceKeepsTheFreeEvidenceByTheNormalsLobe)
+{
+    // Below focusOtherFaceDeg (26) all is kept; beyond it exp(-ln 2 (phi / 13)^2): 0.0249 at
+    // 30 deg, 3.6e-15 at 90 deg (a face at right angles keeps nothing).
+    MappingParams p;
+    EXPECT_EQ(otherFaceShare(20.0, p), 1.0);
+    EXPECT_EQ(otherFaceShare(25.9, p), 1.0);
+    EXPECT_NEAR(otherFaceShare(30.0, p), std::exp(-std::log(2.0) * (30.0 / 13) * (30.0 / 13)), 1e-12);
+    EXPECT_NEAR(otherFaceShare(30.0, p), 0.0249, 0.0001);
+    EXPECT_LT(otherFaceShare(90.0, p), 1e-14);
+    // The normal (-5, 0) points west; an echo from the south (the cell's direction to the
+    // sensor 270 deg) is 90 deg from it, one from 200 deg is 20 deg from it.
+    EXPECT_NEAR(otherFacePrior(-2.0f, -5.0f, 0.0f, 0.0, -1.0, p), 0.0f, 1e-12);
+    EXPECT_EQ(otherFacePrior(-2.0f, -5.0f, 0.0f, std::cos(200 * kDeg), std::sin(200 * kDeg), p), -2.0f);
+    EXPECT_NEAR(otherFacePrior(-2.0f, -5.0f, 0.0f, std::cos(210 * kDeg), std::sin(210 * kDeg), p), -2.0 * 0.0249, 0.0002);
+    EXPECT_EQ(otherFacePrior(-2.0f, 0.0f, 0.0f, 0.0, -1.0, p), -2.0f); // no normal: not this rule's
+    p.focusOtherFaceDeg = 0;
+    EXPECT_EQ(otherFaceShare(90.0, p), 1.0);
+    EXPECT_EQ(otherFacePrior(-2.0f, -5.0f, 0.0f, 0.0, -1.0, p), -2.0f);
+}
+
+TEST(FocusedMapper, AnEchoFromAnotherFaceKeepsOnlyTheMissesThatCouldHaveSeenIt)
+{
+    // A weak face first: an echo from the west gives the cell its normal (180 deg), then the
+    // misses from the west take it to the free bound, weighed fully by that normal. The echo
+    // from the south is 90 deg from the normal: it keeps none of them, and the same 21 frames
+    // that lift a cell missed from the west before its first echo (p 0.79) make this one
+    // occupied too (0.79). Without the rule it stays at 0.34.
+    MappingParams params;
+    const double with = afterMissesThenEcho(params, MissFrom::WestAfterAnEcho);
+    EXPECT_GT(with, 0.65);
+    EXPECT_GE(with, afterMissesThenEcho(params, MissFrom::West) - 0.01);
+    params.focusOtherFaceDeg = 0;
+    const double without = afterMissesThenEcho(params, MissFrom::WestAfterAnEcho);
+    EXPECT_LT(without, 0.5) << without;
+}
+
 TEST(FocusedMapper, RecallRuleParametersAreValidated)
 {
     MappingParams p;
@@ -203,7 +249,8 @@ TEST(FocusedMapper, RecallRuleParametersAreValidated)
     for (auto [key, bad] : {std::pair{"focusMissArcDeg", -1.0}, std::pair{"focusMissArcDeg", 181.0},
                             std::pair{"focusStartSpanShare", -0.5}, std::pair{"focusStartSpanShare", 11.0},
                             std::pair{"focusFlankMissDeg", -1.0}, std::pair{"focusFlankMissDeg", 91.0},
-                            std::pair{"focusFlankMissShare", -0.1}, std::pair{"focusFlankMissShare", 1.5}}) {
+                            std::pair{"focusFlankMissShare", -0.1}, std::pair{"focusFlankMissShare", 1.5},
+                            std::pair{"focusOtherFaceDeg", -1.0}, std::pair{"focusOtherFaceDeg", 181.0}}) {
         EXPECT_FALSE(paramsFromJson(nlohmann::json{{key, bad}}, p, error)) << key << " " << bad;
         EXPECT_NE(error.find(key), std::string::npos) << error;
     }
@@ -214,4 +261,5 @@ TEST(FocusedMapper, RecallRuleParametersAreValidated)
     EXPECT_EQ(paramsToJson(MappingParams{})["focusMissArcDeg"], 30.0);
     EXPECT_EQ(paramsToJson(MappingParams{})["focusFlankMissDeg"], 12.0);
     EXPECT_EQ(paramsToJson(MappingParams{})["focusFlankMissShare"], 0.5);
+    EXPECT_EQ(paramsToJson(MappingParams{})["focusOtherFaceDeg"], 26.0);
 }
