@@ -158,9 +158,9 @@ TEST(RadarMap, FocusedBeatsTheThesisOnEveryShippedDrive)
     // Simulator, processing and mapping end to end, one parameter set: on every shipped drive
     // the focused algorithm (the default) keeps most of the walls and draws far fewer false
     // cells than the thesis'. Measured at 50 frames/s, focused / thesis: precision 0.831 /
-    // 0.426, 0.734 / 0.085, 0.835 / 0.409, 0.874 / 0.278; recall 0.941 / 0.987, 0.890 / 0.777,
-    // 0.924 / 1.000, 0.914 / 1.000 (entrance-hall, corridor-drive, pillar-room, l-hall); F1
-    // 0.29 to 0.65 above the thesis'.
+    // 0.426, 0.766 / 0.085, 0.851 / 0.409, 0.877 / 0.278; recall 0.941 / 0.987, 0.932 / 0.777,
+    // 0.989 / 1.000, 0.976 / 1.000 (entrance-hall, corridor-drive, pillar-room, l-hall); F1
+    // 0.29 to 0.69 above the thesis'.
     for (const char *scene : {"entrance-hall", "corridor-drive", "pillar-room", "l-hall"}) {
         const Scores focused = evaluateDrive(scene, "focused"), thesis = evaluateDrive(scene, "radar");
         ASSERT_GE(focused.precision, 0.0) << scene;
@@ -178,10 +178,10 @@ TEST(RadarMap, FocusedMeetsTheGoalsAtTheModulesFrameRate)
 {
     // The goals of docs/mapping.md at the module's frame rate, as a user's radar-map runs:
     // F1 >= 0.8 with precision >= 0.7, F1 at least 0.2 above the thesis', recall at most 0.05
-    // below it. Measured: 0.846 / 0.941, 0.733 / 0.905, 0.871 / 0.951, 0.882 / 0.984 against
-    // the thesis' 0.361 / 0.987, 0.085 / 0.807, 0.368 / 1.000, 0.217 / 1.000. pillar-room
-    // meets the recall goal by one sample (508 of 534; the printed recall is rounded to 0.001,
-    // so the margin here is 0.0005).
+    // below it. Measured: 0.847 / 0.941, 0.792 / 0.966, 0.864 / 0.983, 0.907 / 0.984 against
+    // the thesis' 0.361 / 0.987, 0.085 / 0.807, 0.368 / 1.000, 0.217 / 1.000. entrance-hall
+    // meets the recall goal by two samples (594 of 631, 592 needed; the printed recall is
+    // rounded to 0.001, so the margin here is 0.0005).
     for (const char *scene : {"entrance-hall", "corridor-drive", "pillar-room", "l-hall"}) {
         const Scores focused = evaluateDrive(scene, "focused", 0), thesis = evaluateDrive(scene, "radar", 0);
         ASSERT_GE(focused.precision, 0.0) << scene;
@@ -203,6 +203,22 @@ TEST(RadarMap, FocusedRecallsTheFarWallsOfTheLHallAtOtherFrameRates)
     // (focusNormalFalloff) 0.965, 0.978 and 0.976.
     for (int hz : {150, 175, 250}) {
         const Scores focused = evaluateDrive("l-hall", "focused", hz);
+        ASSERT_GE(focused.precision, 0.0) << hz;
+        EXPECT_GE(focused.recall, 0.95) << hz;
+        EXPECT_GE(focused.precision, 0.8) << hz;
+    }
+}
+
+TEST(RadarMap, FocusedRecallsThePillarRoomsWestWallAtOtherFrameRates)
+{
+    // pillar-room's ytong west wall at y = 3.9-4.9 m: the drive's first metres see it at 44-53
+    // deg, where a weak echo now and then gives its cells a normal and the misses between them
+    // carve it to the free bound; then the turn 10.5 m away sees it straight on, 30 deg from
+    // that normal. Without another face's prior (echoprior.h) recall was 0.889, 0.910 and
+    // 0.872 at 150, 175 and 225 frames/s against the thesis' 1.000 (the goal: 0.95); with it
+    // 0.981, 1.000 and 0.974.
+    for (int hz : {150, 175, 225}) {
+        const Scores focused = evaluateDrive("pillar-room", "focused", hz);
         ASSERT_GE(focused.precision, 0.0) << hz;
         EXPECT_GE(focused.recall, 0.95) << hz;
         EXPECT_GE(focused.precision, 0.8) << hz;
