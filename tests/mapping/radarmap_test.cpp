@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <regex>
 #include <sstream>
 #include <sys/wait.h>
@@ -193,6 +194,22 @@ TEST(RadarMap, FocusedMeetsTheGoalsAtTheModulesFrameRate)
     }
 }
 
+namespace {
+
+// The recall goal against the thesis' 1.000 (0.95) and a precision kept well above 0.7, for a
+// drive simulated at other frame rates than the module's.
+void expectRecallAtRates(const char *scene, std::initializer_list<int> rates)
+{
+    for (int hz : rates) {
+        const Scores focused = evaluateDrive(scene, "focused", hz);
+        ASSERT_GE(focused.precision, 0.0) << scene << " " << hz;
+        EXPECT_GE(focused.recall, 0.95) << scene << " " << hz;
+        EXPECT_GE(focused.precision, 0.8) << scene << " " << hz;
+    }
+}
+
+} // namespace
+
 TEST(RadarMap, FocusedRecallsTheFarWallsOfTheLHallAtOtherFrameRates)
 {
     // l-hall's end wall (18 m away) and the walls seen through the x = 16 m wall are seen
@@ -200,13 +217,9 @@ TEST(RadarMap, FocusedRecallsTheFarWallsOfTheLHallAtOtherFrameRates)
     // wall no longer answers. With one lobe width at every range those misses wore them away
     // at most frame rates (recall 0.932, 0.882 and 0.923 at 150, 175 and 250 frames/s; the
     // thesis' is 1.000 at each); with the lobe narrowing beyond focusRangeRefM
-    // (focusNormalFalloff) 0.965, 0.978 and 0.976.
-    for (int hz : {150, 175, 250}) {
-        const Scores focused = evaluateDrive("l-hall", "focused", hz);
-        ASSERT_GE(focused.precision, 0.0) << hz;
-        EXPECT_GE(focused.recall, 0.95) << hz;
-        EXPECT_GE(focused.precision, 0.8) << hz;
-    }
+    // (focusNormalFalloff) 0.965, 0.978 and 0.976; with another face's prior 0.989, 0.980
+    // and 0.975.
+    expectRecallAtRates("l-hall", {150, 175, 250});
 }
 
 TEST(RadarMap, FocusedRecallsThePillarRoomsWestWallAtOtherFrameRates)
@@ -217,12 +230,7 @@ TEST(RadarMap, FocusedRecallsThePillarRoomsWestWallAtOtherFrameRates)
     // that normal. Without another face's prior (echoprior.h) recall was 0.889, 0.910 and
     // 0.872 at 150, 175 and 225 frames/s against the thesis' 1.000 (the goal: 0.95); with it
     // 0.981, 1.000 and 0.974.
-    for (int hz : {150, 175, 225}) {
-        const Scores focused = evaluateDrive("pillar-room", "focused", hz);
-        ASSERT_GE(focused.precision, 0.0) << hz;
-        EXPECT_GE(focused.recall, 0.95) << hz;
-        EXPECT_GE(focused.precision, 0.8) << hz;
-    }
+    expectRecallAtRates("pillar-room", {150, 175, 225});
 }
 
 TEST(RadarMap, ExitCodes)
