@@ -156,8 +156,8 @@ Scores evaluateDrive(const std::string &scene, const std::string &algorithm, int
 
 TEST(RadarMap, FocusedBeatsTheThesisOnEveryShippedDrive)
 {
-    // Simulator, processing and mapping end to end, one parameter set: on every shipped drive
-    // the focused algorithm (the default) keeps most of the walls and draws far fewer false
+    // Simulator, processing and mapping end to end, one parameter set: on every drive it was
+    // tuned on the focused algorithm (the default) keeps most of the walls and draws far fewer false
     // cells than the thesis'. Measured at 50 frames/s, focused / thesis: precision 0.831 /
     // 0.426, 0.766 / 0.085, 0.851 / 0.409, 0.877 / 0.278; recall 0.941 / 0.987, 0.932 / 0.777,
     // 0.989 / 1.000, 0.976 / 1.000 (entrance-hall, corridor-drive, pillar-room, l-hall); F1
@@ -231,6 +231,22 @@ TEST(RadarMap, FocusedRecallsThePillarRoomsWestWallAtOtherFrameRates)
     // 0.872 at 150, 175 and 225 frames/s against the thesis' 1.000 (the goal: 0.95); with it
     // 0.981, 1.000 and 0.974.
     expectRecallAtRates("pillar-room", {150, 175, 225});
+}
+
+TEST(RadarMap, FocusedBeatsTheThesisOnTheCheckDrive)
+{
+    // storage-hall was made after the parameters were set, and nothing was tuned on it
+    // (docs/mapping.md, "Limits"). At the module's frame rate focused / thesis: precision
+    // 0.883 / 0.294, recall 0.815 / 0.987, F1 0.847 / 0.450. F1 and precision beat the thesis'
+    // by far; recall is short of the goal (0.937): the far wall seen only from the turn, 16 m
+    // away, and the crate's back face seen through it. The recall floor is today's less 0.02:
+    // a change that loses more shows here.
+    const Scores focused = evaluateDrive("storage-hall", "focused", 0), thesis = evaluateDrive("storage-hall", "radar", 0);
+    ASSERT_GE(focused.precision, 0.0);
+    ASSERT_GE(thesis.precision, 0.0);
+    EXPECT_GT(focused.f1(), thesis.f1() + 0.3);
+    EXPECT_GT(focused.precision, thesis.precision + 0.5);
+    EXPECT_GE(focused.recall, 0.795);
 }
 
 TEST(RadarMap, ExitCodes)
