@@ -51,8 +51,9 @@ bool evaluate(const mapapp::MapOptions &o, const mapping::MappingParams &params,
     q.rangeMaxM = params.rangeMaxM;
     q.beamWidthDeg = params.beamWidthDeg;
     const mapping::MapQuality r = mapping::evaluateMap(snapshot, truth, snapshot.trajectory, q);
-    std::printf("precision=%.3f recall=%.3f occupied=%d seeable=%d tolerance=%.2f\n", r.precision, r.recall,
-                r.occupiedCells, r.seeableSamples, q.toleranceM);
+    const mapping::FreeQuality f = mapping::evaluateFreeSpace(snapshot, truth, snapshot.trajectory, q);
+    std::printf("precision=%.3f recall=%.3f occupied=%d seeable=%d tolerance=%.2f free=%d free_behind_walls=%.3f\n",
+                r.precision, r.recall, r.occupiedCells, r.seeableSamples, q.toleranceM, f.freeCells, f.behindShare());
     if (!o.evaluateImage.empty()
         && !mapping::writePng(mapping::qualityImage(snapshot, truth, r, q, o.scale), o.evaluateImage, error)) {
         std::cerr << "radar-map: " << error << "\n";

@@ -44,6 +44,16 @@ bool seeable(double x, double y, const Surface &s, std::size_t self, const Groun
     return false;
 }
 
+// The drive subsampled evenly to at most maxPoses poses.
+std::vector<SensorPose> evenly(const std::vector<SensorPose> &drive, int maxPoses)
+{
+    std::vector<SensorPose> poses;
+    const std::size_t stride = std::max<std::size_t>(1, (drive.size() + maxPoses - 1) / std::max(1, maxPoses));
+    for (std::size_t i = 0; i < drive.size(); i += stride)
+        poses.push_back(drive[i]);
+    return poses;
+}
+
 bool occupiedNear(const MapSnapshot &m, double x, double y, const QualityOptions &o)
 {
     const int c0 = static_cast<int>(std::floor((x - o.toleranceM) / m.resolution)) - m.originX;
@@ -78,10 +88,7 @@ MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const s
                 ++q.occupiedCells;
                 q.occupiedNearTruth += nearTruth(truth, o, map.cellCentreX(c), map.cellCentreY(r));
             }
-    std::vector<SensorPose> poses;
-    const std::size_t stride = std::max<std::size_t>(1, (drive.size() + o.maxPoses - 1) / std::max(1, o.maxPoses));
-    for (std::size_t i = 0; i < drive.size(); i += stride)
-        poses.push_back(drive[i]);
+    const std::vector<SensorPose> poses = evenly(drive, o.maxPoses);
     for (std::size_t k = 0; k < truth.size(); ++k) {
         const Surface &s = truth[k];
         const int n = std::max(1, static_cast<int>(std::ceil(s.length() / o.sampleStepM)));
@@ -103,6 +110,33 @@ MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const s
     }
     q.precision = q.occupiedCells > 0 ? double(q.occupiedNearTruth) / q.occupiedCells : 0.0;
     q.recall = q.seeableSamples > 0 ? double(q.recalledSamples) / q.seeableSamples : 0.0;
+    return q;
+}
+
+FreeQuality evaluateFreeSpace(const MapSnapshot &map, const GroundTruth &truth, const std::vector<SensorPose> &drive,
+                              const QualityOptions &o, double freeThresh, int maxPoses)
+{
+    std::vector<const Surface *> opaque;
+    for (const Surface &s : truth)
+        if (s.transmittanceDb < o.opaqueDb)
+            opaque.push_back(&s);
+    const std::vector<SensorPose> poses = evenly(drive, maxPoses);
+    FreeQuality q;
+    for (int r = 0; r < map.height; ++r)
+        for (int c = 0; c < map.width; ++c) {
+            if (!(map.occupancy[map.index(c, r)] < freeThresh))
+                continue;
+            ++q.freeCells;
+            const double x = map.cellCentreX(c), y = map.cellCentreY(r);
+            bool visible = false;
+            for (std::size_t k = 0; k < poses.size() && !visible; ++k) {
+                const SensorPose &p = poses[k];
+                if (std::hypot(x - p.x, y - p.y) > o.rangeMaxM)
+                    continue;
+                visible = std::none_of(opaque.begin(), opaque.end(), [&](const Surface *s) { return crosses(p.x, p.y, x, y, *s); });
+            }
+            q.freeBehindWalls += !visible;
+        }
     return q;
 }
 

@@ -1,5 +1,6 @@
-// Map quality against true geometry: the evaluation itself, the thesis algorithm against the
-// baseline on grazing-angle scans, and the shipped scenes mapped with ideal profiles.
+// Map quality against true geometry: the evaluation itself (occupied cells, and free space
+// behind walls), the thesis algorithm against the baseline on grazing-angle scans, and the
+// shipped scenes mapped with ideal profiles.
 
 #include "mapquality.h"
 #include "synthetic.h"
@@ -186,4 +187,31 @@ TEST(MapQuality, ShippedScenesThesisAlgorithmRecallsMoreWithoutWorsePrecision)
         // recall is far higher (docs/mapping.md lists the figures).
         EXPECT_GE(q[0].precision, q[1].precision - 0.03) << path;
     }
+}
+
+TEST(MapQuality, FreeSpaceBehindAnOpaqueWallIsCounted)
+{
+    // All 1,600 cells free (p 0.1), a brick wall x = 2, -1 < y < 1, the sensor at the origin:
+    // the cells whose line of sight crosses the wall are those beyond x = 2 with |y| <= x / 2,
+    // 20 to 40 per column of centres 2.05 ... 3.95 m, 600 in all.
+    const GroundTruth brick = {wall(2.0, -1.0, 2.0, 1.0)};
+    MapSnapshot s = seenMap(0.1, 0, -20, 40, 40, 0.1f);
+    FreeQuality f = evaluateFreeSpace(s, brick, {{0.0, 0.0, 1.0, 0.0}});
+    EXPECT_EQ(f.freeCells, 1600);
+    EXPECT_EQ(f.freeBehindWalls, 600);
+    EXPECT_DOUBLE_EQ(f.behindShare(), 600.0 / 1600.0);
+    // A pose beyond the wall sees them; glass (-2.7 dB) is no wall for this; unknown is not free.
+    EXPECT_EQ(evaluateFreeSpace(s, brick, {{0.0, 0.0, 1.0, 0.0}, {3.0, 0.0, 1.0, 180.0}}).freeBehindWalls, 0);
+    GroundTruth glass = brick;
+    glass[0].transmittanceDb = -2.7;
+    EXPECT_EQ(evaluateFreeSpace(s, glass, {{0.0, 0.0, 1.0, 0.0}}).freeBehindWalls, 0);
+    s = seenMap(0.1, 0, -20, 40, 40, 0.5f);
+    EXPECT_EQ(evaluateFreeSpace(s, brick, {{0.0, 0.0, 1.0, 0.0}}).freeCells, 0);
+    // Out of range (rangeMaxM) is not seen either: with 1 m only the half disc of pi / 2 m^2
+    // (157 cells) around the sensor is, the other 1,443 are not.
+    s = seenMap(0.1, 0, -20, 40, 40, 0.1f);
+    QualityOptions near;
+    near.rangeMaxM = 1.0;
+    f = evaluateFreeSpace(s, {}, {{0.0, 0.0, 1.0, 0.0}}, near);
+    EXPECT_NEAR(f.freeBehindWalls, 1443, 3);
 }
