@@ -19,16 +19,14 @@ float firstEchoPrior(float l, std::uint16_t bits, double towardsCellRad, const M
     const double deg = missSectorDistanceDeg(bits, towardsCellRad + std::numbers::pi);
     if (deg <= 0)
         return l;
-    const double phi = deg / params.focusMissArcDeg;
-    return static_cast<float>(l * std::exp(-std::numbers::ln2 * phi * phi));
+    return static_cast<float>(l * lobeWeight(deg, params.focusMissArcDeg));
 }
 
 double otherFaceShare(double phiDeg, const MappingParams &params)
 {
     if (!(params.focusOtherFaceDeg > 0) || phiDeg < params.focusOtherFaceDeg)
         return 1.0;
-    const double z = phiDeg / params.focusNormalDeg;
-    return std::exp(-std::numbers::ln2 * z * z);
+    return lobeWeight(phiDeg, params.focusNormalDeg);
 }
 
 float otherFacePrior(float l, float nx, float ny, double ux, double uy, const MappingParams &params)

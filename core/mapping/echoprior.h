@@ -14,9 +14,20 @@
 
 #include "mappingparams.h"
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace radar::mapping {
+
+// The weight of a specular lobe at `angle` from its axis, half at `halfAngle` (thesis 6.2.2):
+// exp(-ln 2 (angle / halfAngle)^2), in whatever unit both are given. The misses' weight by a
+// cell's normal and both priors below use it.
+inline double lobeWeight(double angle, double halfAngle)
+{
+    const double z = angle / halfAngle;
+    return std::exp(-std::numbers::ln2 * z * z);
+}
 
 // The cell's (negative) log-odds `l` as its first echo, coming from direction towardsCellRad
 // (from the sensor to the cell), keeps it; `bits` is the cell's scanned layer (missarc.h).

@@ -49,8 +49,7 @@ FocusedMapper::FocusedMapper(const MappingParams &params)
         const double half = params.focusNormalDeg * scale * std::numbers::pi / 180.0;
         for (int k = 0; k <= kDirSteps; ++k) {
             const double phi = std::acos(std::sqrt(double(k) / kDirSteps));
-            m_dirWeight[static_cast<std::size_t>(band) * (kDirSteps + 1) + k] =
-                static_cast<float>(std::exp(-std::numbers::ln2 * (phi / half) * (phi / half)));
+            m_dirWeight[static_cast<std::size_t>(band) * (kDirSteps + 1) + k] = static_cast<float>(lobeWeight(phi, half));
         }
     }
 }

@@ -1,5 +1,7 @@
 #include "mapquality.h"
 
+#include "mapwriter.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -114,7 +116,7 @@ MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const s
 }
 
 FreeQuality evaluateFreeSpace(const MapSnapshot &map, const GroundTruth &truth, const std::vector<SensorPose> &drive,
-                              const QualityOptions &o, double freeThresh, int maxPoses)
+                              const QualityOptions &o, int maxPoses)
 {
     std::vector<const Surface *> opaque;
     for (const Surface &s : truth)
@@ -124,7 +126,8 @@ FreeQuality evaluateFreeSpace(const MapSnapshot &map, const GroundTruth &truth, 
     FreeQuality q;
     for (int r = 0; r < map.height; ++r)
         for (int c = 0; c < map.width; ++c) {
-            if (!(map.occupancy[map.index(c, r)] < freeThresh))
+            const std::size_t i = map.index(c, r);
+            if (trinary(map.occupancy[i], map.observed(i)) != kPgmFree)
                 continue;
             ++q.freeCells;
             const double x = map.cellCentreX(c), y = map.cellCentreY(r);

@@ -44,14 +44,15 @@ MapQuality evaluateMap(const MapSnapshot &map, const GroundTruth &truth, const s
                        const QualityOptions &options = {});
 
 // Free space the map shows where the drive could not have seen it (the "free" that a beam run
-// along a wall it never heard from puts behind that wall): cells with p below freeThresh (the
-// PGM's free) that no pose of the drive, within rangeMaxM, sees without crossing an opaque
-// true surface (transmittance below opaqueDb). Occupied-cell precision cannot see this error.
+// along a wall it never heard from puts behind that wall): the cells the PGM shows free
+// (mapwriter.h's trinary) that no pose of the drive, within rangeMaxM, sees without crossing
+// an opaque true surface (transmittance below opaqueDb). Occupied-cell precision cannot see
+// this error.
 struct FreeQuality {
     int freeCells = 0, freeBehindWalls = 0;
     double behindShare() const { return freeCells > 0 ? double(freeBehindWalls) / freeCells : 0.0; }
 };
 FreeQuality evaluateFreeSpace(const MapSnapshot &map, const GroundTruth &truth, const std::vector<SensorPose> &drive,
-                              const QualityOptions &options = {}, double freeThresh = 0.196, int maxPoses = 120);
+                              const QualityOptions &options = {}, int maxPoses = 120);
 
 } // namespace radar::mapping
